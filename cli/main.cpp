@@ -1,0 +1,6 @@
+#include <iostream>
+
+int main() {
+  std::cout << "cellfly\n";
+  return 0;
+}

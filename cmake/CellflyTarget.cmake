@@ -1,0 +1,24 @@
+# cellfly_library(NAME DIR): a library target cellfly_<NAME> with alias cellfly::<NAME>,
+# built from every .cpp below DIR/src, public headers in DIR/include.
+function(cellfly_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CELLFLY_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(CELLFLY_SANITIZE)
+    target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer
+                                            -fno-sanitize-recover=undefined)
+    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+function(cellfly_library name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_library(cellfly_${name} STATIC ${sources})
+  add_library(cellfly::${name} ALIAS cellfly_${name})
+  target_include_directories(cellfly_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_compile_features(cellfly_${name} PUBLIC cxx_std_20)
+  cellfly_warnings(cellfly_${name})
+endfunction()

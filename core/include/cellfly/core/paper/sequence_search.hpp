@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "cellfly/core/association_graph.hpp"
+#include "cellfly/core/paper/alternating_iteration.hpp"
+
+namespace cellfly::core::paper {
+
+struct SequenceSearchOptions {
+  bool branch_and_bound = true;
+  std::size_t max_sequences = 200000;   ///< cap on complete sequences evaluated
+  std::size_t max_expansions = 2000000; ///< cap on partial sequences generated
+  AlternatingOptions iteration;
+};
+
+struct EvaluatedSequence {
+  std::vector<int> sequence;
+  double length = 0.0;
+  long iterations = 0;
+  bool converged = true;
+};
+
+struct SequenceSearchResult {
+  bool found = false;
+  std::vector<int> best_sequence;
+  AlternatingResult best;
+  std::vector<EvaluatedSequence> evaluated;  ///< every complete sequence whose handovers were optimised
+  long pruned = 0;                           ///< partial sequences dropped by the bound
+  long expansions = 0;
+  long total_iterations = 0;
+};
+
+/// Candidate association sequences (simple U0 -> UF paths of the graph), each optimised by
+/// the alternating iteration; the shortest wins. With branch_and_bound the search is
+/// best-first on a proved lower bound of any completion (prefix_bound.hpp) and drops partial
+/// sequences that cannot beat the best complete one: the answer equals the exhaustive one.
+/// Throws LimitError when a cap is reached.
+SequenceSearchResult search_sequences(const Scenario& scenario, const AssociationGraph& graph,
+                                      const SequenceSearchOptions& options = {});
+
+}  // namespace cellfly::core::paper

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cellfly/geometry/vec2.hpp"
+
+namespace cellfly::core {
+
+using geometry::Vec2;
+
+/// Outcome of a plan. Everything but Planned is an infeasible scenario: a valid answer.
+enum class PlanStatus {
+  Planned,
+  StartUncovered,  ///< no station covers the take-off point
+  GoalUncovered,   ///< no station covers the landing point
+  Disconnected,    ///< start and goal are in different components of the coverage
+};
+std::string_view to_string(PlanStatus status);
+
+/// Proposition 1's two kinds of handover point.
+enum class HandoverKind { NonTurning, Turning };
+std::string_view to_string(HandoverKind kind);
+
+struct Handover {
+  Vec2 point{0.0, 0.0};
+  int from = -1;  ///< station index (0-based) being left
+  int to = -1;    ///< station index being joined
+  HandoverKind kind = HandoverKind::NonTurning;
+};
+
+struct PlanStats {
+  long iterations = 0;           ///< sweeps of the handover iteration (best sequence)
+  long total_iterations = 0;     ///< over every sequence evaluated
+  long sequences_evaluated = 0;  ///< complete sequences whose handovers were optimised
+  long sequences_pruned = 0;     ///< partial sequences dropped by the bound
+  bool converged = true;         ///< false when an iteration cap stopped the best sequence
+  double wall_time_s = 0.0;
+};
+
+/// One interface for every method's answer.
+struct PlanResult {
+  PlanStatus status = PlanStatus::Planned;
+  std::string method;
+  double length = 0.0;          ///< metres
+  double time = 0.0;            ///< seconds at the UAV's cruise speed
+  std::vector<int> sequence;    ///< 0-based station indices, in association order
+  std::vector<Vec2> waypoints;  ///< start, handover points, goal
+  std::vector<Handover> handovers;
+  PlanStats stats;
+
+  [[nodiscard]] bool feasible() const { return status == PlanStatus::Planned; }
+};
+
+}  // namespace cellfly::core

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cellfly/core/planner.hpp"
+
+namespace cellfly::core {
+
+/// Options every method may read; each ignores what it does not use.
+struct MethodOptions {
+  double tolerance = 1e-12;            ///< relative stopping tolerance of iterations
+  long max_iterations = 10000;         ///< cap on sweeps per sequence
+  bool branch_and_bound = true;        ///< paper: prune partial sequences by a lower bound
+  std::size_t max_sequences = 200000;  ///< paper: cap on sequences evaluated
+  std::size_t max_expansions = 2000000;///< paper: cap on partial sequences expanded
+  int quantisation = 8;                ///< method2: points per lens (Q)
+};
+
+struct MethodInfo {
+  std::string name;
+  std::string description;
+};
+
+/// The methods known by name, in a fixed order.
+std::vector<MethodInfo> method_list();
+
+/// A planner by name; throws std::invalid_argument naming the known methods otherwise.
+std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions& options = {});
+
+}  // namespace cellfly::core

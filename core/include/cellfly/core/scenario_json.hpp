@@ -1,0 +1,22 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "cellfly/core/scenario.hpp"
+#include "cellfly/core/scenario_error.hpp"
+
+namespace cellfly::core {
+
+/// Parses a scenario from JSON text; `source` names it in error messages.
+/// Throws ScenarioError with one clear line on any bad input.
+Scenario parse_scenario(std::string_view json_text, const std::string& source = "<scenario>");
+
+/// Reads and parses a scenario file. Throws ScenarioError.
+Scenario load_scenario(const std::filesystem::path& path);
+
+/// The scenario as JSON text (object form of stations, per-station radii).
+std::string scenario_to_json(const Scenario& scenario);
+
+}  // namespace cellfly::core

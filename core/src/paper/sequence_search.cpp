@@ -1,0 +1,161 @@
+#include "cellfly/core/paper/sequence_search.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <string>
+
+#include "cellfly/core/paper/prefix_bound.hpp"
+#include "cellfly/core/scenario_error.hpp"
+#include "cellfly/core/sequence_problem.hpp"
+#include "cellfly/geometry/lens.hpp"
+
+namespace cellfly::core::paper {
+
+namespace {
+
+// Iteration settings for bounding a partial sequence: any path gives a valid bound, so a
+// looser, shorter run is enough.
+constexpr AlternatingOptions kPrefixIteration{1e-9, 200};
+
+struct Partial {
+  std::vector<int> sequence;
+  std::vector<Vec2> handovers;  // u_1..u_{k-1} of the relaxed prefix, for warm starts
+  double bound = 0.0;
+};
+
+struct ByBound {
+  bool operator()(const std::shared_ptr<Partial>& a, const std::shared_ptr<Partial>& b) const {
+    return a->bound > b->bound;
+  }
+};
+
+class Search {
+ public:
+  Search(const Scenario& sc, const AssociationGraph& g, const SequenceSearchOptions& o)
+      : sc_(sc), graph_(g), options_(o), in_sequence_(sc.stations.size(), 0) {}
+
+  SequenceSearchResult run() {
+    if (options_.branch_and_bound) {
+      best_first();
+    } else {
+      for (int s : graph_.start_stations()) depth_first(s);
+    }
+    return std::move(result_);
+  }
+
+ private:
+  [[nodiscard]] double best_length() const {
+    return result_.found ? result_.best.length : std::numeric_limits<double>::infinity();
+  }
+
+  // A bound that rounding cannot push above the true optimum of a sequence it stands for.
+  [[nodiscard]] bool cannot_beat_best(double bound) const {
+    return bound - 1e-9 * std::max(1.0, std::abs(bound)) >= best_length();
+  }
+
+  void evaluate(const std::vector<int>& sequence, const std::vector<Vec2>* warm) {
+    if (result_.evaluated.size() >= options_.max_sequences) {
+      throw LimitError("paper: more than " + std::to_string(options_.max_sequences) +
+                       " candidate sequences; raise --max-sequences or use --method global");
+    }
+    AlternatingResult r = alternate_handovers(make_sequence_problem(sc_, sequence), options_.iteration, warm);
+    result_.total_iterations += r.iterations;
+    result_.evaluated.push_back({sequence, r.length, r.iterations, r.converged});
+    if (!result_.found || r.length < result_.best.length) {
+      result_.found = true;
+      result_.best_sequence = sequence;
+      result_.best = std::move(r);
+    }
+  }
+
+  void count_expansion() {
+    if (++result_.expansions > static_cast<long>(options_.max_expansions)) {
+      throw LimitError("paper: more than " + std::to_string(options_.max_expansions) +
+                       " partial sequences; the network is too large for sequence enumeration"
+                       " (use --method global)");
+    }
+  }
+
+  std::shared_ptr<Partial> make_partial(std::vector<int> sequence, const std::vector<Vec2>* warm) {
+    auto node = std::make_shared<Partial>();
+    node->sequence = std::move(sequence);
+    SequenceProblem prefix = make_sequence_problem(sc_, node->sequence);
+    // Bound the relaxed prefix whose last leg runs straight to the goal: optimise the
+    // handovers towards the goal's nearest point in the last disk, then take the dual bound.
+    SequenceProblem towards = prefix;
+    towards.goal = geometry::clamp_into(prefix.disks.back(), sc_.goal);
+    AlternatingResult r = alternate_handovers(towards, kPrefixIteration, warm);
+    r.points.pop_back();
+    node->bound = prefix_lower_bound(prefix, r.points);
+    node->handovers.assign(r.points.begin() + 1, r.points.end());
+    return node;
+  }
+
+  void best_first() {
+    std::priority_queue<std::shared_ptr<Partial>, std::vector<std::shared_ptr<Partial>>, ByBound> open;
+    for (int s : graph_.start_stations()) {
+      count_expansion();
+      open.push(make_partial({s}, nullptr));
+    }
+    while (!open.empty()) {
+      std::shared_ptr<Partial> node = open.top();
+      open.pop();
+      if (cannot_beat_best(node->bound)) {
+        result_.pruned += static_cast<long>(open.size()) + 1;
+        break;
+      }
+      const int last = node->sequence.back();
+      if (graph_.covers_goal(last)) evaluate(node->sequence, &node->handovers);
+      std::vector<char> used(sc_.stations.size(), 0);
+      for (int b : node->sequence) used[static_cast<std::size_t>(b)] = 1;
+      for (int next : graph_.neighbours(last)) {
+        if (used[static_cast<std::size_t>(next)]) continue;
+        count_expansion();
+        std::vector<int> seq = node->sequence;
+        seq.push_back(next);
+        std::vector<Vec2> warm = node->handovers;
+        warm.push_back(geometry::Lens{sc_.disk(static_cast<std::size_t>(last)),
+                                      sc_.disk(static_cast<std::size_t>(next))}
+                           .centre_line_ends(sc_.goal - sc_.start)
+                           .on_a);
+        auto child = make_partial(std::move(seq), &warm);
+        if (cannot_beat_best(child->bound)) {
+          ++result_.pruned;
+          continue;
+        }
+        open.push(std::move(child));
+      }
+    }
+  }
+
+  // Exhaustive enumeration of every simple U0 -> UF path (the reference for the bound).
+  void depth_first(int station) {
+    count_expansion();
+    path_.push_back(station);
+    in_sequence_[static_cast<std::size_t>(station)] = 1;
+    if (graph_.covers_goal(station)) evaluate(path_, nullptr);
+    for (int next : graph_.neighbours(station)) {
+      if (!in_sequence_[static_cast<std::size_t>(next)]) depth_first(next);
+    }
+    in_sequence_[static_cast<std::size_t>(station)] = 0;
+    path_.pop_back();
+  }
+
+  const Scenario& sc_;
+  const AssociationGraph& graph_;
+  const SequenceSearchOptions& options_;
+  std::vector<char> in_sequence_;
+  std::vector<int> path_;
+  SequenceSearchResult result_;
+};
+
+}  // namespace
+
+SequenceSearchResult search_sequences(const Scenario& scenario, const AssociationGraph& graph,
+                                      const SequenceSearchOptions& options) {
+  return Search(scenario, graph, options).run();
+}
+
+}  // namespace cellfly::core::paper

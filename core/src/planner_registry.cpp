@@ -1,0 +1,29 @@
+#include "cellfly/core/planner_registry.hpp"
+
+#include <stdexcept>
+
+#include "cellfly/core/paper/paper_planner.hpp"
+
+namespace cellfly::core {
+
+std::vector<MethodInfo> method_list() {
+  return {
+      {"paper", "the seed's Algorithm 1: sequence search with branch and bound, alternating handover iteration"},
+  };
+}
+
+std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions& o) {
+  if (name == "paper") {
+    paper::SequenceSearchOptions s;
+    s.branch_and_bound = o.branch_and_bound;
+    s.max_sequences = o.max_sequences;
+    s.max_expansions = o.max_expansions;
+    s.iteration = {o.tolerance, o.max_iterations};
+    return std::make_unique<paper::PaperPlanner>(s);
+  }
+  std::string known;
+  for (const MethodInfo& m : method_list()) known += (known.empty() ? "" : ", ") + m.name;
+  throw std::invalid_argument("unknown method \"" + std::string(name) + "\" (known: " + known + ")");
+}
+
+}  // namespace cellfly::core

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <optional>
+
+#include "cellfly/geometry/disk.hpp"
+
+namespace cellfly::geometry {
+
+/// A closed parameter interval [lo, hi] of a segment p + s (q - p), s in [0, 1].
+struct Interval {
+  double lo = 0.0;
+  double hi = 1.0;
+  [[nodiscard]] bool empty() const { return lo > hi; }
+};
+
+/// The parameters s in [0, 1] for which p + s (q - p) lies in the disk (with tolerance),
+/// or nothing when the segment misses it. A zero-length segment gives [0, 1] or nothing.
+std::optional<Interval> segment_disk_interval(const Vec2& p, const Vec2& q, const Disk& d);
+
+/// Distance from point x to the segment pq.
+double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q);
+
+}  // namespace cellfly::geometry

@@ -1,0 +1,44 @@
+#include "cellfly/geometry/lens.hpp"
+
+#include <algorithm>
+
+namespace cellfly::geometry {
+
+std::optional<Interval> Lens::clip(const Vec2& p, const Vec2& q) const {
+  const auto in_a = segment_disk_interval(p, q, a);
+  if (!in_a) return std::nullopt;
+  const auto in_b = segment_disk_interval(p, q, b);
+  if (!in_b) return std::nullopt;
+  const Interval both{std::max(in_a->lo, in_b->lo), std::min(in_a->hi, in_b->hi)};
+  if (both.empty()) return std::nullopt;
+  return both;
+}
+
+Lens::CentreLineEnds Lens::centre_line_ends(const Vec2& fallback_direction) const {
+  const Vec2 delta = b.center - a.center;
+  const double d = delta.norm();
+  Vec2 dir = d > 0.0 ? Vec2(delta / d) : fallback_direction;
+  if (dir.squaredNorm() == 0.0) dir = Vec2(1.0, 0.0);
+  dir.normalize();
+  // Along the line a.center + s dir: disk a covers [-ra, ra], disk b covers [d - rb, d + rb].
+  double hi = std::min(a.radius, d + b.radius);
+  double lo = std::max(-a.radius, d - b.radius);
+  if (lo > hi) lo = hi = 0.5 * (lo + hi);  // tangent within tolerance
+  return {a.center + dir * hi, a.center + dir * lo};
+}
+
+Vec2 Lens::minimise_linear(const Vec2& c) const {
+  const double norm = c.norm();
+  if (norm == 0.0) return centre_line_ends(Vec2(1.0, 0.0)).on_a;
+  const Vec2 toward = -c / norm;
+  const Vec2 extreme_a = a.center + a.radius * toward;
+  if (b.contains(extreme_a)) return extreme_a;
+  const Vec2 extreme_b = b.center + b.radius * toward;
+  if (a.contains(extreme_b)) return extreme_b;
+  const CircleIntersection cs = corners();
+  if (cs.count == 0) return extreme_a;  // empty lens: no meaningful answer
+  if (cs.count == 1) return cs.points[0];
+  return c.dot(cs.points[0]) <= c.dot(cs.points[1]) ? cs.points[0] : cs.points[1];
+}
+
+}  // namespace cellfly::geometry

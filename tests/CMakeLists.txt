@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
+
+# One test executable per library folder: tests/<dir>/*.cpp -> test_<dir>.
+function(cellfly_test_suite dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${dir} ${sources})
+  target_include_directories(test_${dir} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main rapidcheck
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_${dir} PRIVATE
+    CELLFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CELLFLY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  cellfly_warnings(test_${dir})
+  gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+cellfly_test_suite(geometry cellfly::geometry)
+cellfly_test_suite(core cellfly::core)
+cellfly_test_suite(verify cellfly::verify)
+if(CELLFLY_BUILD_CLI)
+  cellfly_test_suite(cli cellfly::core)
+  if(TARGET test_cli)
+    add_dependencies(test_cli cellfly)
+    target_compile_definitions(test_cli PRIVATE CELLFLY_EXE="$<TARGET_FILE:cellfly>")
+  endif()
+endif()
+
+if(CELLFLY_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
