@@ -55,12 +55,14 @@ class Search {
     return bound - 1e-9 * std::max(1.0, std::abs(bound)) >= best_length();
   }
 
-  void evaluate(const std::vector<int>& sequence, const std::vector<Vec2>* warm) {
+  void evaluate(const std::vector<int>& sequence) {
     if (result_.evaluated.size() >= options_.max_sequences) {
       throw LimitError("paper: more than " + std::to_string(options_.max_sequences) +
                        " candidate sequences; raise --max-sequences or use --method global");
     }
-    AlternatingResult r = alternate_handovers(make_sequence_problem(sc_, sequence), options_.iteration, warm);
+    // Complete sequences start cold, from the paper's centre-line points, so that the reported
+    // iteration counts are the paper's own (warm starts serve only the bounds).
+    AlternatingResult r = alternate_handovers(make_sequence_problem(sc_, sequence), options_.iteration);
     result_.total_iterations += r.iterations;
     result_.evaluated.push_back({sequence, r.length, r.iterations, r.converged});
     if (!result_.found || r.length < result_.best.length) {
@@ -107,7 +109,7 @@ class Search {
         break;
       }
       const int last = node->sequence.back();
-      if (graph_.covers_goal(last)) evaluate(node->sequence, &node->handovers);
+      if (graph_.covers_goal(last)) evaluate(node->sequence);
       std::vector<char> used(sc_.stations.size(), 0);
       for (int b : node->sequence) used[static_cast<std::size_t>(b)] = 1;
       for (int next : graph_.neighbours(last)) {
@@ -135,7 +137,7 @@ class Search {
     count_expansion();
     path_.push_back(station);
     in_sequence_[static_cast<std::size_t>(station)] = 1;
-    if (graph_.covers_goal(station)) evaluate(path_, nullptr);
+    if (graph_.covers_goal(station)) evaluate(path_);
     for (int next : graph_.neighbours(station)) {
       if (!in_sequence_[static_cast<std::size_t>(next)]) depth_first(next);
     }

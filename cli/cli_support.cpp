@@ -1,0 +1,79 @@
+#include "cli_support.hpp"
+
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "cellfly/core/io/atomic_file.hpp"
+
+namespace cellfly::cli {
+
+std::filesystem::path scenarios_dir() {
+  if (const char* env = std::getenv("CELLFLY_DATA"); env != nullptr && *env != '\0') return env;
+  const std::filesystem::path local = std::filesystem::path("examples") / "scenarios";
+  if (std::filesystem::is_directory(local)) return local;
+  return std::filesystem::path(CELLFLY_SOURCE_DIR) / "examples" / "scenarios";
+}
+
+void write_json(const std::string& target, const nlohmann::json& doc) {
+  if (target == "-") {
+    std::cout << doc.dump(2) << '\n';
+    return;
+  }
+  write_text(target, doc.dump(2) + "\n");
+}
+
+void write_text(const std::string& path, const std::string& text) { core::write_file_atomically(path, text); }
+
+void PlanOptionSet::add_to(CLI::App& cmd) {
+  std::string names;
+  for (const core::MethodInfo& m : core::method_list()) names += (names.empty() ? "" : ", ") + m.name;
+  cmd.add_option("--method", method, "planning method: " + names)->capture_default_str();
+  cmd.add_option("--tolerance", options.tolerance, "relative stopping tolerance of the handover iteration")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--max-iterations", options.max_iterations, "cap on sweeps per sequence")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_flag("--no-bound", no_bound, "paper: enumerate every sequence (no branch and bound)");
+  cmd.add_option("--max-sequences", options.max_sequences, "paper: cap on candidate sequences evaluated")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--q", options.quantisation, "method2: quantisation points per handover region")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
+core::MethodOptions PlanOptionSet::resolved() const {
+  core::MethodOptions o = options;
+  o.branch_and_bound = !no_bound;
+  return o;
+}
+
+std::string plan_summary(const core::PlanResult& r, const core::Scenario& sc) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1);
+  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations)"
+     << "   method: " << r.method << '\n';
+  if (!r.feasible()) {
+    os << "feasible: no (" << core::to_string(r.status) << ")\n";
+    return os.str();
+  }
+  int turning = 0;
+  for (const core::Handover& h : r.handovers) turning += h.kind == core::HandoverKind::Turning ? 1 : 0;
+  os << "feasible: yes   length: " << r.length << " m   time: " << r.time << " s at " << sc.uav.speed
+     << " m/s (" << r.length / sc.uav.max_speed << " s at Vmax " << sc.uav.max_speed << " m/s)\n";
+  os << "sequence: ";
+  for (std::size_t i = 0; i < r.sequence.size(); ++i) {
+    os << (i ? " -> " : "") << sc.stations[static_cast<std::size_t>(r.sequence[i])].id;
+  }
+  os << "   (" << r.handovers.size() << " handovers: " << turning << " turning, "
+     << r.handovers.size() - static_cast<std::size_t>(turning) << " non-turning)\n";
+  os << "iterations: " << r.stats.iterations << (r.stats.converged ? "" : " (cap reached, not converged)")
+     << "   sequences evaluated: " << r.stats.sequences_evaluated << " (pruned " << r.stats.sequences_pruned
+     << ")   wall time: " << std::setprecision(3) << r.stats.wall_time_s * 1e3 << " ms\n";
+  return os.str();
+}
+
+}  // namespace cellfly::cli

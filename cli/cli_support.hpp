@@ -1,0 +1,46 @@
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cellfly/core/planner_registry.hpp"
+#include "cellfly/core/scenario.hpp"
+
+namespace cellfly::cli {
+
+/// Exit codes: 0 answer given (feasible or not), 2 bad input or usage, 3 a method's limit
+/// exceeded, 1 an internal error.
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitLimit = 3;
+
+/// Bad command-line input (the scenario loader throws core::ScenarioError instead).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The bundled scenarios folder: $CELLFLY_DATA, ./examples/scenarios, or the source tree's.
+std::filesystem::path scenarios_dir();
+
+/// Writes JSON to a file (atomically) or, for "-", to stdout as one object.
+void write_json(const std::string& target, const nlohmann::json& doc);
+/// Writes text to a file atomically.
+void write_text(const std::string& path, const std::string& text);
+
+/// Method options shared by every command that plans.
+struct PlanOptionSet {
+  std::string method = "paper";
+  core::MethodOptions options;
+  bool no_bound = false;
+  void add_to(CLI::App& cmd);
+  [[nodiscard]] core::MethodOptions resolved() const;
+};
+
+/// A human summary of one plan, a few lines.
+std::string plan_summary(const core::PlanResult& result, const core::Scenario& scenario);
+
+}  // namespace cellfly::cli

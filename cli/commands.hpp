@@ -1,0 +1,11 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace cellfly::cli {
+
+// Each subcommand registers its options and its callback on the app.
+void add_plan_command(CLI::App& app);
+void add_demo_command(CLI::App& app);
+
+}  // namespace cellfly::cli

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cellfly/core/plan_result.hpp"
+#include "cellfly/core/scenario.hpp"
+
+namespace cellfly::core {
+
+struct PlanDrawing {
+  const PlanResult* plan = nullptr;
+  std::string label;   ///< legend text; empty: the method's name and length
+  std::string colour;  ///< SVG colour; empty: from a fixed palette
+};
+
+/// The scenario as a map: coverage disks, stations (labelled by id), start and goal, each
+/// trajectory with its handover points marked by kind (filled = turning, hollow =
+/// non-turning), a legend and a scale bar. North up.
+std::string plan_svg(const Scenario& scenario, const std::vector<PlanDrawing>& plans,
+                     const std::string& title = "");
+
+}  // namespace cellfly::core

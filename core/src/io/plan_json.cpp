@@ -1,0 +1,44 @@
+#include "cellfly/core/io/plan_json.hpp"
+
+namespace cellfly::core {
+
+nlohmann::json to_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
+
+nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
+  using nlohmann::json;
+  json out;
+  out["scenario"] = scenario.name;
+  out["method"] = r.method;
+  out["feasible"] = r.feasible();
+  out["status"] = std::string(to_string(r.status));
+  if (!r.feasible()) out["reason"] = std::string(to_string(r.status));
+  out["length"] = r.feasible() ? json(r.length) : json(nullptr);
+  out["time"] = r.feasible() ? json(r.time) : json(nullptr);
+  out["time_at_max_speed"] = r.feasible() ? json(r.length / scenario.uav.max_speed) : json(nullptr);
+  out["speed"] = scenario.uav.speed;
+  out["sequence"] = r.sequence;
+  json ids = json::array();
+  for (int b : r.sequence) ids.push_back(scenario.stations[static_cast<std::size_t>(b)].id);
+  out["sequence_ids"] = ids;
+  json waypoints = json::array();
+  for (const Vec2& p : r.waypoints) waypoints.push_back(to_json(p));
+  out["waypoints"] = waypoints;
+  json handovers = json::array();
+  for (const Handover& h : r.handovers) {
+    handovers.push_back({{"x", h.point.x()},
+                         {"y", h.point.y()},
+                         {"from", h.from},
+                         {"to", h.to},
+                         {"kind", std::string(to_string(h.kind))}});
+  }
+  out["handovers"] = handovers;
+  out["iterations"] = r.stats.iterations;
+  out["total_iterations"] = r.stats.total_iterations;
+  out["converged"] = r.stats.converged;
+  out["sequences_evaluated"] = r.stats.sequences_evaluated;
+  out["sequences_pruned"] = r.stats.sequences_pruned;
+  out["wall_time_s"] = r.stats.wall_time_s;
+  return out;
+}
+
+}  // namespace cellfly::core

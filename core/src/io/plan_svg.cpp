@@ -1,0 +1,91 @@
+#include "cellfly/core/io/plan_svg.hpp"
+
+#include <array>
+#include <iomanip>
+#include <sstream>
+
+#include "cellfly/core/io/svg_document.hpp"
+
+namespace cellfly::core {
+
+namespace {
+
+constexpr std::array<const char*, 6> kPalette{"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+constexpr const char* kFont = "font-family=\"sans-serif\" ";
+
+std::string default_label(const PlanResult& r) {
+  std::ostringstream os;
+  os << r.method;
+  if (r.feasible()) {
+    os << std::fixed << std::setprecision(1) << ": " << r.length << " m";
+  } else {
+    os << ": infeasible (" << to_string(r.status) << ")";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, const std::string& title) {
+  Vec2 lo = sc.start.cwiseMin(sc.goal);
+  Vec2 hi = sc.start.cwiseMax(sc.goal);
+  for (const Station& s : sc.stations) {
+    lo = lo.cwiseMin(s.position - Vec2(s.radius, s.radius));
+    hi = hi.cwiseMax(s.position + Vec2(s.radius, s.radius));
+  }
+  const Vec2 pad = 0.04 * (hi - lo) + Vec2(1.0, 1.0);
+  SvgDocument svg(lo - pad, hi + pad, 900.0, 50.0);
+  const bool many = sc.stations.size() > 300;
+
+  for (const Station& s : sc.stations) {
+    svg.circle(s.position, s.radius, "fill=\"#4a90d9\" fill-opacity=\"0.10\" stroke=\"#4a90d9\" stroke-opacity=\"0.6\" stroke-width=\"1\"");
+  }
+  for (const Station& s : sc.stations) {
+    svg.dot(s.position, many ? 1.0 : 3.0, "fill=\"#1b4f8a\"");
+    if (!many) svg.text(s.position, s.id, std::string(kFont) + "font-size=\"11\" fill=\"#1b4f8a\"", {5, -5});
+  }
+
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const PlanResult& r = *plans[i].plan;
+    const std::string colour = plans[i].colour.empty() ? kPalette[i % kPalette.size()] : plans[i].colour;
+    if (r.feasible() && r.waypoints.size() >= 2) {
+      svg.polyline(r.waypoints, "stroke=\"" + colour + "\" stroke-width=\"2.5\" stroke-linejoin=\"round\"");
+      for (const Handover& h : r.handovers) {
+        const bool turning = h.kind == HandoverKind::Turning;
+        svg.dot(h.point, 4.5,
+                turning ? "fill=\"" + colour + "\" stroke=\"#222\" stroke-width=\"1\""
+                        : "fill=\"white\" stroke=\"" + colour + "\" stroke-width=\"2\"");
+      }
+    }
+  }
+
+  svg.dot(sc.start, 6.0, "fill=\"#2ca02c\" stroke=\"#222\" stroke-width=\"1\"");
+  svg.text(sc.start, "start", std::string(kFont) + "font-size=\"13\" font-weight=\"bold\" fill=\"#222\"", {8, 16});
+  svg.dot(sc.goal, 6.0, "fill=\"#111\" stroke=\"#fff\" stroke-width=\"1.5\"");
+  svg.text(sc.goal, "goal", std::string(kFont) + "font-size=\"13\" font-weight=\"bold\" fill=\"#222\"", {8, 16});
+
+  // Legend: one row per trajectory, then the handover markers.
+  const double row = 18.0;
+  const double rows = static_cast<double>(plans.size()) + 2.0;
+  svg.screen_rect({10, 10}, {300, row * rows + 10}, "fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999\"");
+  double y = 10 + row;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const std::string colour = plans[i].colour.empty() ? kPalette[i % kPalette.size()] : plans[i].colour;
+    svg.screen_line({20, y - 4}, {50, y - 4}, "stroke=\"" + colour + "\" stroke-width=\"3\"");
+    const std::string label = plans[i].label.empty() ? default_label(*plans[i].plan) : plans[i].label;
+    svg.screen_text({58, y}, label, std::string(kFont) + "font-size=\"12\" fill=\"#222\"");
+    y += row;
+  }
+  svg.screen_text({58, y}, "turning handover", std::string(kFont) + "font-size=\"12\" fill=\"#222\"");
+  svg.screen_text({20, y}, "\u25CF", std::string(kFont) + "font-size=\"14\" fill=\"#444\"");
+  y += row;
+  svg.screen_text({58, y}, "non-turning handover", std::string(kFont) + "font-size=\"12\" fill=\"#222\"");
+  svg.screen_text({20, y}, "\u25CB", std::string(kFont) + "font-size=\"14\" fill=\"#444\"");
+  if (!title.empty()) {
+    svg.screen_text({svg.width() / 2 - 150, 30}, title, std::string(kFont) + "font-size=\"16\" font-weight=\"bold\" fill=\"#222\"");
+  }
+  svg.scale_bar();
+  return svg.str();
+}
+
+}  // namespace cellfly::core
