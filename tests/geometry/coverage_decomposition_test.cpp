@@ -1,0 +1,240 @@
+#include "cellfly/geometry/coverage_decomposition.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "cellfly/geometry/circle_intersection.hpp"
+#include "support/seeded_property.hpp"
+
+namespace cellfly::geometry {
+namespace {
+
+const Portal* find_portal(const CoverageDecomposition& dec, int a, int b) {
+  for (const Portal& p : dec.portals) {
+    if ((p.cell_a == a && p.cell_b == b) || (p.cell_a == b && p.cell_b == a)) return &p;
+  }
+  return nullptr;
+}
+
+bool near(const Vec2& a, const Vec2& b, double tol = 1e-12) { return (a - b).norm() <= tol; }
+
+TEST(CoverageDecomposition, EmptyAndSingle) {
+  EXPECT_TRUE(decompose_coverage({}).portals.empty());
+  const CoverageDecomposition one = decompose_coverage({{{3.0, 4.0}, 2.0}});
+  EXPECT_TRUE(one.portals.empty());
+  ASSERT_EQ(one.has_cell.size(), 1u);
+  EXPECT_EQ(one.has_cell[0], 1);
+  EXPECT_TRUE(one.portals_of(0).empty());
+}
+
+TEST(CoverageDecomposition, RejectsBadDisks) {
+  EXPECT_THROW(decompose_coverage({{{0.0, 0.0}, -1.0}}), std::invalid_argument);
+  EXPECT_THROW(decompose_coverage({{{std::nan(""), 0.0}, 1.0}}), std::invalid_argument);
+}
+
+// Unit disks at (0,0) and (1,0): the portal is the whole common chord x = 1/2,
+// y in [-sqrt(3)/2, sqrt(3)/2]; both ends are circle crossings. end0 is right of a -> b.
+TEST(CoverageDecomposition, TwoCrossingDisksShareTheChord) {
+  const CoverageDecomposition dec = decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}});
+  ASSERT_EQ(dec.portals.size(), 1u);
+  const Portal& p = dec.portals[0];
+  const double h = std::sqrt(3.0) / 2.0;
+  const Vec2 right = p.cell_a == 0 ? Vec2(0.5, -h) : Vec2(0.5, h);
+  EXPECT_TRUE(near(p.end0, right));
+  EXPECT_TRUE(near(p.end1, Vec2(0.5, -right.y())));
+  EXPECT_TRUE(p.corner0 && p.corner1);
+  EXPECT_EQ(dec.portals_of(0).size(), 1u);
+  EXPECT_EQ(dec.portals_of(1).size(), 1u);
+}
+
+// Radii 2 and 1.5 at distance 3: radical axis x = 10.75 / 6 (from x^2 - 4 = (x-3)^2 - 2.25).
+TEST(CoverageDecomposition, UnequalRadiiUseTheRadicalAxis) {
+  const CoverageDecomposition dec = decompose_coverage({{{0.0, 0.0}, 2.0}, {{3.0, 0.0}, 1.5}});
+  ASSERT_EQ(dec.portals.size(), 1u);
+  const double x = 10.75 / 6.0;
+  const double h = std::sqrt(4.0 - x * x);
+  const Portal& p = dec.portals[0];
+  EXPECT_NEAR(p.end0.x(), x, 1e-12);
+  EXPECT_NEAR(p.end1.x(), x, 1e-12);
+  EXPECT_NEAR(std::abs(p.end0.y()), h, 1e-12);
+  EXPECT_NEAR(p.length(), 2.0 * h, 1e-12);
+}
+
+TEST(CoverageDecomposition, TangentDisksTouchAtOnePoint) {
+  const CoverageDecomposition dec = decompose_coverage({{{0.0, 0.0}, 1.0}, {{2.0, 0.0}, 1.0}});
+  ASSERT_EQ(dec.portals.size(), 1u);
+  EXPECT_TRUE(near(dec.portals[0].end0, Vec2(1.0, 0.0)));
+  EXPECT_TRUE(near(dec.portals[0].end1, Vec2(1.0, 0.0)));
+  EXPECT_TRUE(dec.portals[0].corner0 && dec.portals[0].corner1);
+}
+
+TEST(CoverageDecomposition, SeparateDisksHaveNoPortal) {
+  const CoverageDecomposition dec = decompose_coverage({{{0.0, 0.0}, 1.0}, {{2.5, 0.0}, 1.0}});
+  EXPECT_TRUE(dec.portals.empty());
+  EXPECT_EQ(dec.has_cell[0] + dec.has_cell[1], 2);
+}
+
+TEST(CoverageDecomposition, NestedDiskGetsNoPortal) {
+  // Disk 1 lies strictly inside disk 0: its power cell misses its own disk.
+  const CoverageDecomposition dec = decompose_coverage({{{0.0, 0.0}, 2.0}, {{0.5, 0.0}, 0.5}});
+  EXPECT_TRUE(dec.portals.empty());
+  EXPECT_EQ(dec.has_cell[0], 1);
+}
+
+TEST(CoverageDecomposition, DuplicateKeepsOneCell) {
+  const CoverageDecomposition dec =
+      decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{0.0, 0.0}, 1.0}});
+  EXPECT_EQ(dec.representative[2], 0);
+  EXPECT_EQ(dec.has_cell[2], 0);
+  ASSERT_EQ(dec.portals.size(), 1u);
+  EXPECT_NE(find_portal(dec, 0, 1), nullptr);
+}
+
+// Collinear centres 0, 1, 2 with radius 1: portals x = 0.5 and x = 1.5 only (disks 0 and 2
+// touch at (1,0), which is inside disk 1).
+TEST(CoverageDecomposition, CollinearCentres) {
+  const CoverageDecomposition dec =
+      decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{2.0, 0.0}, 1.0}});
+  ASSERT_EQ(dec.portals.size(), 2u);
+  const Portal* p01 = find_portal(dec, 0, 1);
+  const Portal* p12 = find_portal(dec, 1, 2);
+  ASSERT_TRUE(p01 && p12);
+  EXPECT_NEAR(p01->end0.x(), 0.5, 1e-12);
+  EXPECT_NEAR(p12->end0.x(), 1.5, 1e-12);
+  EXPECT_NEAR(p01->length(), std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(find_portal(dec, 0, 2), nullptr);
+}
+
+// Equilateral triangle of side 1, radius 1: the three portals meet at the circumcentre
+// (1/2, sqrt(3)/6), inside all disks (not a corner); their outer ends are circle crossings.
+TEST(CoverageDecomposition, TriangleMeetsAtPowerVertex) {
+  const double s3 = std::sqrt(3.0);
+  const CoverageDecomposition dec =
+      decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{0.5, s3 / 2.0}, 1.0}});
+  ASSERT_EQ(dec.portals.size(), 3u);
+  const Vec2 centre(0.5, s3 / 6.0);
+  for (const Portal& p : dec.portals) {
+    const bool first_inner = near(p.end0, centre, 1e-12);
+    const bool second_inner = near(p.end1, centre, 1e-12);
+    EXPECT_NE(first_inner, second_inner);
+    EXPECT_EQ(p.corner0, !first_inner);
+    EXPECT_EQ(p.corner1, !second_inner);
+  }
+  const Portal* p01 = find_portal(dec, 0, 1);
+  ASSERT_NE(p01, nullptr);
+  EXPECT_NEAR(p01->length(), s3 / 2.0 + s3 / 6.0, 1e-12);
+}
+
+// ---- properties against brute force ------------------------------------------------------
+
+std::vector<Disk> random_disks(int n, bool equal_radii) {
+  std::vector<Disk> d;
+  for (int i = 0; i < n; ++i) {
+    const double x = *rc::gen::inRange(0, 4000) / 1000.0;
+    const double y = *rc::gen::inRange(0, 4000) / 1000.0;
+    const double r = equal_radii ? 0.7 : *rc::gen::inRange(200, 1200) / 1000.0;
+    d.push_back({{x, y}, r});
+  }
+  return d;
+}
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+  return i;
+}
+
+void check_against_brute_force(const std::vector<Disk>& disks) {
+  const CoverageDecomposition dec = decompose_coverage(disks);
+  const int n = static_cast<int>(disks.size());
+  const double tol = 1e-7;
+  auto strictly_inside_other = [&](const Vec2& p, int a, int b) {
+    for (int k = 0; k < n; ++k) {
+      if (k == a || k == b) continue;
+      if ((p - disks[static_cast<std::size_t>(k)].center).norm() < disks[static_cast<std::size_t>(k)].radius - tol) return true;
+    }
+    return false;
+  };
+  for (const Portal& p : dec.portals) {
+    const Disk& a = disks[static_cast<std::size_t>(p.cell_a)];
+    const Disk& b = disks[static_cast<std::size_t>(p.cell_b)];
+    for (const Vec2& e : {p.end0, p.end1, Vec2(0.5 * (p.end0 + p.end1))}) {
+      // On the radical axis, inside both disks, and no other disk has smaller power.
+      const double pa = dec.power(p.cell_a, e);
+      const double pb = dec.power(p.cell_b, e);
+      RC_ASSERT(std::abs(pa - pb) <= 1e-7);
+      RC_ASSERT(pa <= 1e-7);
+      for (int k = 0; k < n; ++k) RC_ASSERT(dec.power(k, e) >= pa - 1e-7);
+    }
+    if (p.corner0) {
+      RC_ASSERT(std::abs((p.end0 - a.center).norm() - a.radius) <= tol);
+      RC_ASSERT(std::abs((p.end0 - b.center).norm() - b.radius) <= tol);
+    }
+  }
+  // Every corner of the union (a circle crossing not strictly inside a third disk) is a
+  // corner end of the portal of its two circles.
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      const CircleIntersection cs = intersect_circles(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)]);
+      if (cs.relation != CircleRelation::Crossing) continue;
+      for (int k = 0; k < 2; ++k) {
+        const Vec2& c = cs.points[static_cast<std::size_t>(k)];
+        if (strictly_inside_other(c, a, b)) continue;
+        bool on_boundary_elsewhere = false;  // a third circle through c: degenerate, skip
+        for (int m = 0; m < n; ++m) {
+          if (m != a && m != b && std::abs((c - disks[static_cast<std::size_t>(m)].center).norm() - disks[static_cast<std::size_t>(m)].radius) <= tol) on_boundary_elsewhere = true;
+        }
+        if (on_boundary_elsewhere) continue;
+        const Portal* p = find_portal(dec, a, b);
+        RC_ASSERT(p != nullptr);
+        RC_ASSERT((p->corner0 && near(p->end0, c, 1e-9)) || (p->corner1 && near(p->end1, c, 1e-9)));
+      }
+    }
+  }
+  // Components of the portal graph equal those of the disk-overlap graph.
+  std::vector<int> by_portal(static_cast<std::size_t>(n));
+  std::vector<int> by_overlap(static_cast<std::size_t>(n));
+  std::iota(by_portal.begin(), by_portal.end(), 0);
+  std::iota(by_overlap.begin(), by_overlap.end(), 0);
+  for (const Portal& p : dec.portals) by_portal[static_cast<std::size_t>(find_root(by_portal, p.cell_a))] = find_root(by_portal, p.cell_b);
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      if (disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)])) {
+        by_overlap[static_cast<std::size_t>(find_root(by_overlap, a))] = find_root(by_overlap, b);
+      }
+    }
+  }
+  // Compare on the centres: centre a is covered, and lies in the cell of least power.
+  auto cell_of = [&](const Vec2& p) {
+    int best = -1;
+    for (int k = 0; k < n; ++k) {
+      if (dec.has_cell[static_cast<std::size_t>(k)] && (best < 0 || dec.power(k, p) < dec.power(best, p))) best = k;
+    }
+    return best;
+  };
+  for (int a = 0; a < n; ++a) {
+    const int ca = cell_of(disks[static_cast<std::size_t>(a)].center);
+    for (int b = a + 1; b < n; ++b) {
+      const int cb = cell_of(disks[static_cast<std::size_t>(b)].center);
+      RC_ASSERT((find_root(by_portal, ca) == find_root(by_portal, cb)) ==
+                (find_root(by_overlap, a) == find_root(by_overlap, b)));
+    }
+  }
+}
+
+TEST(CoverageDecompositionProperty, EqualRadiiMatchBruteForce) {
+  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*rc::gen::inRange(1, 40), true)); },
+                                 20240601, 150);
+}
+
+TEST(CoverageDecompositionProperty, UnequalRadiiMatchBruteForce) {
+  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*rc::gen::inRange(1, 40), false)); },
+                                 20240602, 150);
+}
+
+}  // namespace
+}  // namespace cellfly::geometry
