@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "cellfly/core/global/global_planner.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
 
 namespace cellfly::core {
@@ -9,6 +10,7 @@ namespace cellfly::core {
 std::vector<MethodInfo> method_list() {
   return {
       {"paper", "the seed's Algorithm 1: sequence search with branch and bound, alternating handover iteration"},
+      {"global", "exact shortest path in the coverage: power-cell decomposition and any-angle interval search"},
   };
 }
 
@@ -21,6 +23,7 @@ std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions
     s.iteration = {o.tolerance, o.max_iterations};
     return std::make_unique<paper::PaperPlanner>(s);
   }
+  if (name == "global") return std::make_unique<global::GlobalPlanner>();
   std::string known;
   for (const MethodInfo& m : method_list()) known += (known.empty() ? "" : ", ") + m.name;
   throw std::invalid_argument("unknown method \"" + std::string(name) + "\" (known: " + known + ")");

@@ -14,6 +14,8 @@
 namespace cellfly::geometry {
 namespace {
 
+using cellfly::testing::uniform_in;
+
 const Portal* find_portal(const CoverageDecomposition& dec, int a, int b) {
   for (const Portal& p : dec.portals) {
     if ((p.cell_a == a && p.cell_b == b) || (p.cell_a == b && p.cell_b == a)) return &p;
@@ -135,9 +137,9 @@ TEST(CoverageDecomposition, TriangleMeetsAtPowerVertex) {
 std::vector<Disk> random_disks(int n, bool equal_radii) {
   std::vector<Disk> d;
   for (int i = 0; i < n; ++i) {
-    const double x = *rc::gen::inRange(0, 4000) / 1000.0;
-    const double y = *rc::gen::inRange(0, 4000) / 1000.0;
-    const double r = equal_radii ? 0.7 : *rc::gen::inRange(200, 1200) / 1000.0;
+    const double x = *uniform_in(0, 4000) / 1000.0;
+    const double y = *uniform_in(0, 4000) / 1000.0;
+    const double r = equal_radii ? 0.7 : *uniform_in(200, 1200) / 1000.0;
     d.push_back({{x, y}, r});
   }
   return d;
@@ -227,12 +229,12 @@ void check_against_brute_force(const std::vector<Disk>& disks) {
 }
 
 TEST(CoverageDecompositionProperty, EqualRadiiMatchBruteForce) {
-  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*rc::gen::inRange(1, 40), true)); },
+  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*uniform_in(1, 40), true)); },
                                  20240601, 150);
 }
 
 TEST(CoverageDecompositionProperty, UnequalRadiiMatchBruteForce) {
-  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*rc::gen::inRange(1, 40), false)); },
+  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*uniform_in(1, 40), false)); },
                                  20240602, 150);
 }
 

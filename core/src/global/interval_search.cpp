@@ -1,0 +1,361 @@
+// Any-angle interval search over the portals of a coverage decomposition, in the manner of
+// Polyanya (Cui, Harabor, Grastien, IJCAI 2017) with convex cells whose walls are circle arcs.
+// Why it is exact: docs/global.md.
+#include "interval_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#ifdef CELLFLY_GLOBAL_TRACE
+#include <cstdio>
+#endif
+#include <string>
+#include <unordered_map>
+
+#include "cellfly/core/scenario_error.hpp"
+#include "cellfly/geometry/segment_disk.hpp"
+
+namespace cellfly::core::global::detail {
+
+namespace {
+
+using geometry::cross;
+using geometry::Portal;
+
+// A root (the start or a corner) and the interval [lo, hi] of a portal's parameter that it
+// sees; `next` is the cell on the far side of the portal.
+struct Node {
+  Vec2 root;
+  double lo = 0.0;
+  double hi = 1.0;
+  double g = 0.0;  // path length start -> root
+  double f = 0.0;  // g + lower bound root -> interval -> goal
+  int root_id = -1;  // -1 for the start, else 2 * portal + end
+  int portal = -1;
+  int next = -1;
+  int parent = -1;
+};
+
+struct OpenEntry {
+  double f;
+  double g;
+  int node;
+};
+struct OpenOrder {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const { return a.f != b.f ? a.f > b.f : a.g < b.g; }
+};
+
+// min over X in [a, b] of |p - X| + |X - t|, and where it is reached.
+struct Via {
+  double h;
+  Vec2 point;
+  bool straight;  // the segment p -> t crosses [a, b]: no bend on the interval
+};
+
+Via best_via(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& t) {
+  const double via_a = (p - a).norm() + (a - t).norm();
+  const double via_b = (p - b).norm() + (b - t).norm();
+  const Via ends = via_a <= via_b ? Via{via_a, a, false} : Via{via_b, b, false};
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (len2 == 0.0) return ends;
+  const Vec2 normal(-ab.y(), ab.x());
+  const double sp = normal.dot(p - a);
+  const double st = normal.dot(t - a);
+  // The path has to reach the line of [a, b]: reflect t when it is on p's side.
+  const Vec2 target = sp * st > 0.0 ? Vec2(t - (2.0 * st / len2) * normal) : t;
+  const Vec2 pt = target - p;
+  const double den = cross(pt, ab);
+  if (den == 0.0 || sp == 0.0) return ends;
+  const double u = cross(pt, p - a) / den;
+  if (u < 0.0 || u > 1.0) return ends;
+  return {pt.norm(), a + u * ab, true};
+}
+
+// Restricts [lo, hi] to the parameters s in [0, 1] where f0 + s (f1 - f0) >= -eps.
+void keep_non_negative(double& lo, double& hi, double f0, double f1, double eps) {
+  const bool in0 = f0 >= -eps;
+  const bool in1 = f1 >= -eps;
+  if (in0 && in1) return;
+  if (!in0 && !in1) {
+    lo = 1.0;
+    hi = 0.0;
+    return;
+  }
+  const double s = (-eps - f0) / (f1 - f0);
+  if (in1) {
+    lo = std::max(lo, s);
+  } else {
+    hi = std::min(hi, s);
+  }
+}
+
+class IntervalSearch {
+ public:
+  IntervalSearch(const SearchInput& in, QueryStats& stats)
+      : in_(in), dec_(*in.decomposition), stats_(stats), eps_g_(in.tol) {}
+
+  SearchPath run() {
+    for (int c : in_.start_cells) {
+      for (int pi : dec_.portals_of(c)) {
+        const Portal& p = dec_.portals[static_cast<std::size_t>(pi)];
+        if (geometry::point_segment_distance(in_.start, p.end0, p.end1) <= in_.tol) continue;
+        emit(-1, in_.start, 0.0, pi, 0.0, 1.0, p.other(c), -1);
+      }
+    }
+    push_all();
+    std::vector<int> successors;
+    while (!open_.empty()) {
+      const OpenEntry top = open_.top();
+      open_.pop();
+      const Node& n = nodes_[static_cast<std::size_t>(top.node)];
+      if (dominated(n)) {
+        ++stats_.nodes_pruned;
+        continue;
+      }
+#ifdef CELLFLY_GLOBAL_TRACE
+      if (stats_.nodes_expanded < 200) std::fprintf(stderr, "pop #%d root %d (%.3f,%.3f) portal %d [%.6f,%.6f] next %d g %.6f f %.6f parent %d\n", top.node, n.root_id, n.root.x(), n.root.y(), n.portal, n.lo, n.hi, n.next, n.g, n.f, n.parent);
+#endif
+      if (is_goal(n.next)) return finish(top.node);
+      // A node with a single successor is expanded at once (nothing else competes with it).
+      int current = top.node;
+      for (;;) {
+        fresh_.clear();
+        expand(current);
+        if (fresh_.size() != 1 || is_goal(nodes_[static_cast<std::size_t>(fresh_[0])].next)) break;
+        current = fresh_[0];
+      }
+      push_all();
+    }
+    return {};
+  }
+
+ private:
+  const SearchInput& in_;
+  const geometry::CoverageDecomposition& dec_;
+  QueryStats& stats_;
+  double eps_g_;
+  std::vector<Node> nodes_;
+  std::vector<int> fresh_;  // nodes made by the last expansion, not yet on the open list
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
+  std::unordered_map<int, double> root_g_;  // best path length found to each corner
+  std::unordered_map<long long, double> full_view_;  // (root, cell) expanded whole, with g
+
+  [[nodiscard]] long long key(int root_id, int cell) const {
+    return static_cast<long long>(root_id + 1) * static_cast<long long>(dec_.cell_count()) + cell;
+  }
+
+  [[nodiscard]] bool is_goal(int cell) const {
+    return std::find(in_.goal_cells.begin(), in_.goal_cells.end(), cell) != in_.goal_cells.end();
+  }
+  // A cell with one portal leads nowhere but back.
+  [[nodiscard]] bool dead_end(int cell) const { return dec_.portals_of(cell).size() <= 1 && !is_goal(cell); }
+
+  [[nodiscard]] bool dominated(const Node& n) const {
+    if (n.root_id < 0) return false;
+    const auto it = root_g_.find(n.root_id);
+    return it != root_g_.end() && it->second + eps_g_ < n.g;
+  }
+  // Records g as a way to reach corner `id`; false when it was reached more cheaply.
+  bool claim_root(int id, double g) {
+    const auto [it, inserted] = root_g_.try_emplace(id, g);
+    if (inserted) return true;
+    if (it->second + eps_g_ < g) {
+      ++stats_.nodes_pruned;
+      return false;
+    }
+    it->second = std::min(it->second, g);
+    return true;
+  }
+
+  void push_all() {
+    for (int k : fresh_) {
+      open_.push({nodes_[static_cast<std::size_t>(k)].f, nodes_[static_cast<std::size_t>(k)].g, k});
+      ++stats_.nodes_pushed;
+    }
+    fresh_.clear();
+  }
+
+  void emit(int root_id, const Vec2& root, double g, int portal, double lo, double hi, int next, int parent) {
+    if (dead_end(next)) return;
+    const Portal& p = dec_.portals[static_cast<std::size_t>(portal)];
+    const double len = p.length();
+    if (lo * len <= in_.tol) lo = 0.0;
+    if ((1.0 - hi) * len <= in_.tol) hi = 1.0;
+    if (lo > hi) return;
+    const bool at_corner = (lo == 0.0 && p.corner0) || (hi == 1.0 && p.corner1);
+    if ((hi - lo) * len <= in_.tol && !at_corner) return;  // a sliver seen edge-on: covered by its neighbours
+    Node n;
+    n.root = root;
+    n.lo = lo;
+    n.hi = hi;
+    n.g = g;
+    n.f = g + best_via(root, p.point(lo), p.point(hi), in_.goal).h;
+    n.root_id = root_id;
+    n.portal = portal;
+    n.next = next;
+    n.parent = parent;
+    if (nodes_.size() >= in_.max_nodes) {
+      throw LimitError("global: the interval search exceeded " + std::to_string(in_.max_nodes) + " nodes");
+    }
+    nodes_.push_back(n);
+    fresh_.push_back(static_cast<int>(nodes_.size() - 1));
+    ++stats_.nodes_generated;
+  }
+
+  // Every portal of the node's next cell but its own, whole, seen from corner e.
+  void turn_everywhere(const Node& n, int index, const Vec2& e, int id) {
+    const double leg = (e - n.root).norm();
+    // Turning where the root already is keeps the root (a zero-length leg adds no bend).
+    const bool same = leg <= in_.tol;
+    const Vec2 root = same ? n.root : e;
+    const int root_id = same ? n.root_id : id;
+    const double g = same ? n.g : n.g + leg;
+    if (!same && !claim_root(id, g)) return;
+    // The root sees all of the cell: once per (root, cell) is enough, which also ends walks
+    // around a point shared by several cells.
+    const auto [it, inserted] = full_view_.try_emplace(key(root_id, n.next), g);
+    if (!inserted) {
+      if (it->second <= g + eps_g_) {
+        ++stats_.nodes_pruned;
+        return;
+      }
+      it->second = g;
+    }
+    for (int pi : dec_.portals_of(n.next)) {
+      if (pi == n.portal) continue;
+      emit(root_id, root, g, pi, 0.0, 1.0, dec_.portals[static_cast<std::size_t>(pi)].other(n.next), index);
+    }
+  }
+
+  void expand(int index) {
+    ++stats_.nodes_expanded;
+    const Node n = nodes_[static_cast<std::size_t>(index)];
+    const Portal& q = dec_.portals[static_cast<std::size_t>(n.portal)];
+    const Vec2 a = q.point(n.lo);
+    const Vec2 b = q.point(n.hi);
+    const bool a_corner = n.lo == 0.0 && q.corner0;
+    const bool b_corner = n.hi == 1.0 && q.corner1;
+    const int a_id = 2 * n.portal;
+    const int b_id = 2 * n.portal + 1;
+    const Vec2 da = a - n.root;
+    const Vec2 db = b - n.root;
+    const double c = cross(da, db);
+    const double reach = std::max(da.norm(), db.norm());
+    if ((b - a).norm() <= in_.tol || std::abs(c) <= in_.tol * reach) {
+      // The root sees the interval edge-on (or it is a point): the cone through it is a ray,
+      // and the only way on is to turn at its nearer end, if that is a corner.
+      const bool use_a = (b - a).norm() <= in_.tol ? a_corner : da.squaredNorm() <= db.squaredNorm();
+      if (use_a ? a_corner : b_corner) turn_everywhere(n, index, use_a ? a : b, use_a ? a_id : b_id);
+      return;
+    }
+    // Right and left ends as seen from the root (left is counter-clockwise of right).
+    const bool a_right = c > 0.0;
+    const Vec2 r = a_right ? a : b;
+    const Vec2 l = a_right ? b : a;
+    const Vec2 dr = r - n.root;
+    const Vec2 dl = l - n.root;
+    const double eps_r = in_.tol * dr.norm();
+    const double eps_l = in_.tol * dl.norm();
+    const double g_r = n.g + dr.norm();
+    const double g_l = n.g + dl.norm();
+    const int r_id = a_right ? a_id : b_id;
+    const int l_id = a_right ? b_id : a_id;
+    const bool turn_r = (a_right ? a_corner : b_corner) && claim_root(r_id, g_r);
+    const bool turn_l = (a_right ? b_corner : a_corner) && claim_root(l_id, g_l);
+    for (int pi : dec_.portals_of(n.next)) {
+      if (pi == n.portal) continue;
+      const Portal& p = dec_.portals[static_cast<std::size_t>(pi)];
+      const int next = p.other(n.next);
+      const double r0 = cross(dr, p.end0 - n.root);  // >= 0: on the cone's side of the right ray
+      const double r1 = cross(dr, p.end1 - n.root);
+      const double l0 = cross(dl, p.end0 - n.root);  // <= 0: on the cone's side of the left ray
+      const double l1 = cross(dl, p.end1 - n.root);
+      // The cone itself with no tolerance: a tolerance band would let a ray that passes
+      // through a point shared by several cells leak into all of them, round and round.
+      double lo = 0.0;
+      double hi = 1.0;
+      keep_non_negative(lo, hi, r0, r1, 0.0);
+      keep_non_negative(lo, hi, -l0, -l1, 0.0);
+      if (lo <= hi) emit(n.root_id, n.root, n.g, pi, lo, hi, next, index);
+      // A corner end on the cone's edge (within tolerance) is kept as a point, where the
+      // path may go on by turning: rounding must not hide it from both neighbouring cones.
+      if (p.corner0 && (lo > hi || lo > 0.0) && r0 >= -eps_r && l0 <= eps_l) {
+        emit(n.root_id, n.root, n.g, pi, 0.0, 0.0, next, index);
+      }
+      if (p.corner1 && (lo > hi || hi < 1.0) && r1 >= -eps_r && l1 <= eps_l) {
+        emit(n.root_id, n.root, n.g, pi, 1.0, 1.0, next, index);
+      }
+      if (turn_r) {
+        lo = 0.0;
+        hi = 1.0;
+        keep_non_negative(lo, hi, -r0, -r1, eps_r);
+        if (lo <= hi) emit(r_id, r, g_r, pi, lo, hi, next, index);
+      }
+      if (turn_l) {
+        lo = 0.0;
+        hi = 1.0;
+        keep_non_negative(lo, hi, l0, l1, eps_l);
+        if (lo <= hi) emit(l_id, l, g_l, pi, lo, hi, next, index);
+      }
+    }
+  }
+
+  // Where the path leg root -> to crosses the node's portal, within its interval.
+  [[nodiscard]] Vec2 crossing(const Node& n, const Vec2& to) const {
+    const Portal& p = dec_.portals[static_cast<std::size_t>(n.portal)];
+    const Vec2 d = p.end1 - p.end0;
+    const double len2 = d.squaredNorm();
+    if (len2 == 0.0) return p.end0;
+    const Vec2 u = to - n.root;
+    const double den = cross(d, u);
+    double s = 0.0;
+    if (std::abs(den) <= in_.tol * std::sqrt(len2) * u.norm()) {
+      s = (to - p.end0).dot(d) / len2;  // leg along the portal's line
+    } else {
+      s = cross(n.root - p.end0, u) / den;
+    }
+    return p.point(std::clamp(s, n.lo, n.hi));
+  }
+
+  SearchPath finish(int last) {
+    std::vector<int> chain;
+    for (int k = last; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent) chain.push_back(k);
+    std::reverse(chain.begin(), chain.end());
+    const Node& final_node = nodes_[static_cast<std::size_t>(chain.back())];
+    const Portal& fp = dec_.portals[static_cast<std::size_t>(final_node.portal)];
+    const Via via = best_via(final_node.root, fp.point(final_node.lo), fp.point(final_node.hi), in_.goal);
+
+    // The bend that ends the straight leg leaving each node's root.
+    std::vector<Vec2> leg_end(chain.size());
+    leg_end.back() = via.straight ? in_.goal : via.point;
+    for (std::size_t m = chain.size() - 1; m-- > 0;) {
+      const Node& here = nodes_[static_cast<std::size_t>(chain[m])];
+      const Node& after = nodes_[static_cast<std::size_t>(chain[m + 1])];
+      leg_end[m] = after.root_id != here.root_id ? after.root : leg_end[m + 1];
+    }
+
+    SearchPath out;
+    out.found = true;
+    out.length = final_node.f;
+    const Node& first = nodes_[static_cast<std::size_t>(chain.front())];
+    out.cells.push_back(dec_.portals[static_cast<std::size_t>(first.portal)].other(first.next));
+    out.points.push_back(in_.start);
+    for (std::size_t m = 0; m < chain.size(); ++m) {
+      const Node& n = nodes_[static_cast<std::size_t>(chain[m])];
+      out.cells.push_back(n.next);
+      out.points.push_back(crossing(n, leg_end[m]));
+    }
+    out.points.push_back(in_.goal);
+    return out;
+  }
+};
+
+}  // namespace
+
+SearchPath interval_search(const SearchInput& input, QueryStats& stats) {
+  IntervalSearch search(input, stats);
+  return search.run();
+}
+
+}  // namespace cellfly::core::global::detail

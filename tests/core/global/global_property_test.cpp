@@ -1,0 +1,107 @@
+// global == an independent brute-force visibility graph on random instances.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include <cmath>
+
+#include "cellfly/core/generators/instance_generator.hpp"
+#include "cellfly/core/global/global_network.hpp"
+#include "core/global/brute_force_shortest_path.hpp"
+#include "core/global/path_checks.hpp"
+#include "support/seeded_property.hpp"
+
+namespace cellfly::core::global {
+namespace {
+
+using cellfly::testing::brute_force_shortest_path;
+using cellfly::testing::BruteForcePath;
+using cellfly::testing::uniform_in;
+
+PlanStatus expected_status(const BruteForcePath& bf) {
+  if (!bf.covered_start) return PlanStatus::StartUncovered;
+  if (!bf.covered_goal) return PlanStatus::GoalUncovered;
+  return bf.found ? PlanStatus::Planned : PlanStatus::Disconnected;
+}
+
+void check_equal(const std::vector<Disk>& disks, const Vec2& s, const Vec2& t) {
+  const GlobalNetwork net(disks);
+  const PlanResult r = net.query(s, t);
+  const BruteForcePath bf = brute_force_shortest_path(disks, s, t);
+  RC_ASSERT(r.status == expected_status(bf));
+  if (!bf.found) return;
+  RC_LOG() << "global " << r.length << " brute force " << bf.length << "\n";
+  RC_ASSERT(std::abs(r.length - bf.length) <= 1e-9 * std::max(1.0, bf.length));
+  cellfly::testing::expect_valid_global_path(disks, s, t, r);
+  RC_ASSERT(!::testing::Test::HasFailure());
+}
+
+void check_generated(Layout layout, int max_stations) {
+  LayoutOptions o;
+  o.layout = layout;
+  o.stations = static_cast<std::size_t>(*uniform_in(1, max_stations + 1));
+  if (layout == Layout::Hex) {
+    o.isd = *uniform_in(600, 1001);
+    o.hole_probability = 0.1;
+  } else {
+    const double side = 500.0 * std::sqrt(static_cast<double>(o.stations));
+    o.width = o.height = *uniform_in(static_cast<int>(side), static_cast<int>(2.0 * side) + 1);
+  }
+  const auto seed = *uniform_in<std::uint64_t>(0, 1000000000);
+  const Scenario sc = generate_instance(o, seed);
+  RC_LOG() << sc.name << "\n";
+  check_equal(sc.disks(), sc.start, sc.goal);
+}
+
+TEST(GlobalProperty, UniformLayoutsMatchBruteForce) {
+  cellfly::testing::check_seeded([] { check_generated(Layout::Uniform, 60); }, 4101, 400);
+}
+
+TEST(GlobalProperty, HexLayoutsMatchBruteForce) {
+  cellfly::testing::check_seeded([] { check_generated(Layout::Hex, 60); }, 4102, 400);
+}
+
+// Small unit-scale maps with unequal radii (nested, tangent-ish and far-apart disks), and
+// start/goal anywhere in the box (often uncovered or disconnected).
+TEST(GlobalProperty, UnequalRadiiMatchBruteForce) {
+  cellfly::testing::check_seeded(
+      [] {
+        const int n = *uniform_in(1, 25);
+        std::vector<Disk> disks;
+        for (int i = 0; i < n; ++i) {
+          disks.push_back({{*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0},
+                           *uniform_in(150, 1500) / 1000.0});
+        }
+        const Vec2 s(*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0);
+        const Vec2 t(*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0);
+        check_equal(disks, s, t);
+      },
+      4103, 500);
+}
+
+// Start and goal at lens corners and on portals: the degenerate places of the search.
+TEST(GlobalProperty, EndpointsAtCornersMatchBruteForce) {
+  cellfly::testing::check_seeded(
+      [] {
+        LayoutOptions o;
+        o.layout = Layout::Hex;
+        o.stations = static_cast<std::size_t>(*uniform_in(2, 30));
+        o.isd = 800.0;
+        const Scenario sc = generate_instance(o, *uniform_in<std::uint64_t>(0, 1000000));
+        const GlobalNetwork net(sc);
+        const auto& portals = net.decomposition().portals;
+        if (portals.empty()) return;
+        auto pick = [&] {
+          const auto& p = portals[static_cast<std::size_t>(*uniform_in<std::size_t>(0, portals.size()))];
+          switch (*uniform_in(0, 3)) {
+            case 0: return p.end0;
+            case 1: return p.end1;
+            default: return Vec2(0.5 * (p.end0 + p.end1));
+          }
+        };
+        check_equal(sc.disks(), pick(), pick());
+      },
+      4104, 300);
+}
+
+}  // namespace
+}  // namespace cellfly::core::global
