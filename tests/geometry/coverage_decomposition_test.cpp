@@ -177,6 +177,28 @@ void check_against_brute_force(const std::vector<Disk>& disks) {
       RC_ASSERT(std::abs((p.end0 - b.center).norm() - b.radius) <= tol);
     }
   }
+  // Around each cell, consecutive portals meet at one power vertex (the same point, neither a
+  // corner) or are joined by an arc of the cell's circle from a corner to a corner.
+  for (int c = 0; c < n; ++c) {
+    const auto row = dec.portals_of(c);
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      const Portal& p = dec.portals[static_cast<std::size_t>(row[k])];
+      const Portal& q = dec.portals[static_cast<std::size_t>(row[(k + 1) % row.size()])];
+      const bool p0 = dec.first_end_is_end0(row[k], c);
+      const bool q0 = dec.first_end_is_end0(row[(k + 1) % row.size()], c);
+      const Vec2 last = p0 ? p.end1 : p.end0;
+      const bool last_corner = p0 ? p.corner1 : p.corner0;
+      const Vec2 first = q0 ? q.end0 : q.end1;
+      const bool first_corner = q0 ? q.corner0 : q.corner1;
+      RC_ASSERT(last_corner == first_corner);
+      if (!last_corner) RC_ASSERT(last == first);
+      if (last_corner) {
+        const Disk& d = disks[static_cast<std::size_t>(c)];
+        RC_ASSERT(std::abs((last - d.center).norm() - d.radius) <= tol);
+        RC_ASSERT(std::abs((first - d.center).norm() - d.radius) <= tol);
+      }
+    }
+  }
   // Every corner of the union (a circle crossing not strictly inside a third disk) is a
   // corner end of the portal of its two circles.
   for (int a = 0; a < n; ++a) {

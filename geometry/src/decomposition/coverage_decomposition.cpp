@@ -7,9 +7,11 @@
 #include <CGAL/Regular_triangulation_face_base_2.h>
 #include <CGAL/Regular_triangulation_vertex_base_2.h>
 #include <CGAL/Triangulation_data_structure_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -26,11 +28,16 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel,
                                                                CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
-using FaceBase = CGAL::Regular_triangulation_face_base_2<Kernel>;
+// Per face: its index, and the portal of each of its three edges (-1 for none).
+struct FaceData {
+  int index = -1;
+  std::array<int, 3> portal{-1, -1, -1};
+};
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<FaceData, Kernel,
+                                                           CGAL::Regular_triangulation_face_base_2<Kernel>>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Regular = CGAL::Regular_triangulation_2<Kernel, Tds>;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void validate(const std::vector<Disk>& disks) {
   for (std::size_t i = 0; i < disks.size(); ++i) {
@@ -79,32 +86,43 @@ std::vector<int> representatives(const std::vector<Disk>& disks) {
 struct RadicalAxis {
   Vec2 foot;
   Vec2 left;
-  Vec2 along;     // foot - centre a
-  double x = 0;   // signed distance from centre a to the foot
+  double x = 0.0;  // signed distance from centre a to the foot
 
   RadicalAxis(const Disk& a, const Disk& b) {
     const Vec2 delta = b.center - a.center;
     const double d = delta.norm();
     const Vec2 dir = delta / d;
     x = (d * d + a.radius * a.radius - b.radius * b.radius) / (2.0 * d);
-    along = dir * x;
-    foot = a.center + along;
+    foot = a.center + dir * x;
     left = Vec2(-dir.y(), dir.x());
   }
-
-  // Parameter of the point of the axis with equal power to a and c: the power vertex of the
-  // triangle (a, b, c). Computed relative to centre a for precision.
-  [[nodiscard]] double power_vertex(const Disk& a, const Disk& c) const {
-    const Vec2 w = c.center - a.center;
-    const double rhs = 0.5 * (w.squaredNorm() + a.radius * a.radius - c.radius * c.radius) - along.dot(w);
-    const double den = left.dot(w);
-    if (den == 0.0) return rhs >= 0.0 ? kInf : -kInf;
-    return rhs / den;
-  }
+  [[nodiscard]] double param(const Vec2& p) const { return (p - foot).dot(left); }
 };
 
-// The portal of neighbours a, b whose power edge spans axis parameters [t_lo, t_hi].
-bool make_portal(const std::vector<Disk>& disks, int a, int b, double t_lo, double t_hi, Portal& out) {
+// The power vertex (weighted circumcentre) of a triangle of disks, relative to centre a.
+Vec2 power_vertex(const Disk& a, const Disk& b, const Disk& c) {
+  const Vec2 u = b.center - a.center;
+  const Vec2 v = c.center - a.center;
+  const double alpha = 0.5 * (u.squaredNorm() + a.radius * a.radius - b.radius * b.radius);
+  const double beta = 0.5 * (v.squaredNorm() + a.radius * a.radius - c.radius * c.radius);
+  const double det = cross(u, v);
+  const Vec2 y = (alpha * Vec2(v.y(), -v.x()) - beta * Vec2(u.y(), -u.x())) / det;
+  return a.center + y;
+}
+
+// One end of a power edge: none (the edge is unbounded that way), or a power vertex inside
+// the disks, or one outside them. The decision is made once per face, so the three portals
+// meeting at a power vertex agree on it.
+struct EdgeEnd {
+  bool bounded = false;
+  bool inside = false;
+  Vec2 point{0.0, 0.0};
+};
+
+// The portal of neighbours a, b whose power edge runs from `right` (end at lower axis
+// parameter) to `left_end`. False when the edge misses the disks' common chord.
+bool make_portal(const std::vector<Disk>& disks, int a, int b, const EdgeEnd& right, const EdgeEnd& left_end,
+                 Portal& out) {
   const Disk& da = disks[static_cast<std::size_t>(a)];
   const Disk& db = disks[static_cast<std::size_t>(b)];
   const double tol = slack(da.radius) + slack(db.radius);
@@ -112,41 +130,49 @@ bool make_portal(const std::vector<Disk>& disks, int a, int b, double t_lo, doub
   out.cell_a = a;
   out.cell_b = b;
   if (cs.relation == CircleRelation::ExternalTangent || cs.relation == CircleRelation::InternalTangent) {
-    // The portal can only be the touching point, which lies on the axis at about t = 0.
-    if (t_lo > tol || t_hi < -tol) return false;
+    // Only the touching point (about t = 0 on the axis) can be shared.
+    const RadicalAxis axis(da, db);
+    if (left_end.bounded && axis.param(left_end.point) < -tol) return false;
+    if (right.bounded && axis.param(right.point) > tol) return false;
     out.end0 = out.end1 = cs.points[0];
     out.corner0 = out.corner1 = true;
     return true;
   }
   if (cs.relation != CircleRelation::Crossing) return false;
   const RadicalAxis axis(da, db);
-  const double h = std::sqrt(std::max(0.0, da.radius * da.radius - axis.x * axis.x));
-  // Ends clipped by the chord are circle crossings (corners); by the power edge, power vertices.
-  // Near-ties count as corners: an extra bend point is harmless, a missing one is not.
-  out.corner1 = t_hi >= h - tol;
-  out.corner0 = t_lo <= -h + tol;
-  const double hi = out.corner1 ? h : t_hi;
-  const double lo = out.corner0 ? -h : t_lo;
-  out.end1 = out.corner1 ? cs.points[0] : Vec2(axis.foot + hi * axis.left);
-  out.end0 = out.corner0 ? cs.points[1] : Vec2(axis.foot + lo * axis.left);
-  if (lo > hi + tol) return false;
-  if (lo > hi || hi - lo <= tol) {
-    // Zero length: a power vertex on the chord's end (touching cells) or a degenerate edge
-    // of cocircular sites inside the coverage (no connection of its own: dropped).
-    if (!out.corner0 && !out.corner1) return false;
-    const Vec2 p = out.corner1 ? out.end1 : out.end0;
-    out.end0 = out.end1 = p;
-    out.corner0 = out.corner1 = true;
+  // Upper (left) end: the power vertex if inside the disks; else the chord's end, provided the
+  // edge reaches the chord from above (the vertex lies beyond it, t > 0).
+  if (!left_end.bounded || (!left_end.inside && axis.param(left_end.point) > 0.0)) {
+    out.end1 = cs.points[0];
+    out.corner1 = true;
+  } else if (left_end.inside) {
+    out.end1 = left_end.point;
+    out.corner1 = false;
+  } else {
+    return false;
   }
-  return true;
+  if (!right.bounded || (!right.inside && axis.param(right.point) < 0.0)) {
+    out.end0 = cs.points[1];
+    out.corner0 = true;
+  } else if (right.inside) {
+    out.end0 = right.point;
+    out.corner0 = false;
+  } else {
+    return false;
+  }
+  const double lo = axis.param(out.end0);
+  const double hi = axis.param(out.end1);
+  if (!out.corner0 && !out.corner1 && hi - lo <= tol) {
+    return false;  // a zero-length edge of cocircular sites: the cells only touch at a point
+  }
+  return lo <= hi + tol;
 }
 
 }  // namespace
 
 std::size_t CoverageDecomposition::memory_bytes() const {
-  return disks.capacity() * sizeof(Disk) + representative.capacity() * sizeof(int) +
-         has_cell.capacity() + portals.capacity() * sizeof(Portal) +
-         (portal_offsets.capacity() + portal_ids.capacity()) * sizeof(int);
+  return ConvexMesh::memory_bytes() + disks.capacity() * sizeof(Disk) + representative.capacity() * sizeof(int) +
+         has_cell.capacity() + isolated.capacity();
 }
 
 CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
@@ -155,6 +181,7 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
   out.disks = disks;
   out.representative = representatives(disks);
   out.has_cell.assign(disks.size(), 0);
+  out.isolated.assign(disks.size(), 0);
 
   std::vector<std::pair<Regular::Weighted_point, int>> sites;
   sites.reserve(disks.size());
@@ -167,45 +194,95 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
   }
   Regular rt;
   rt.insert(sites.begin(), sites.end());
-  for (Regular::Vertex_handle v : rt.finite_vertex_handles()) {
-    out.has_cell[static_cast<std::size_t>(v->info())] = 1;
-  }
+  auto disk_of = [&](Regular::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
 
+  // Power vertices, once per face.
+  std::vector<EdgeEnd> face_end;
+  if (rt.dimension() == 2) {
+    face_end.reserve(rt.number_of_faces());
+    for (Regular::Face_handle f : rt.finite_face_handles()) {
+      f->info().index = static_cast<int>(face_end.size());
+      EdgeEnd e;
+      e.bounded = true;
+      const Disk& a = disk_of(f->vertex(0));
+      e.point = power_vertex(a, disk_of(f->vertex(1)), disk_of(f->vertex(2)));
+      e.inside = (e.point - a.center).squaredNorm() - a.radius * a.radius < 0.0;
+      face_end.push_back(e);
+    }
+  }
+  auto end_of = [&](Regular::Face_handle f) {
+    return rt.is_infinite(f) ? EdgeEnd{} : face_end[static_cast<std::size_t>(f->info().index)];
+  };
+
+  out.portals.reserve(3 * sites.size());
   for (const Regular::Edge& e : rt.finite_edges()) {
     const Regular::Face_handle f = e.first;
     const int i = e.second;
     const int a = f->vertex(Regular::ccw(i))->info();
     const int b = f->vertex(Regular::cw(i))->info();
-    double t_lo = -kInf;
-    double t_hi = kInf;
+    EdgeEnd left_end;
+    EdgeEnd right_end;
     if (rt.dimension() == 2) {
-      const RadicalAxis axis(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)]);
-      const Regular::Vertex_handle left = f->vertex(i);
-      const Regular::Vertex_handle right = rt.mirror_vertex(f, i);
-      if (!rt.is_infinite(left)) {
-        t_hi = axis.power_vertex(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(left->info())]);
-      }
-      if (!rt.is_infinite(right)) {
-        t_lo = axis.power_vertex(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(right->info())]);
-      }
+      left_end = end_of(f);
+      right_end = end_of(f->neighbor(i));
     }
     Portal p;
-    if (make_portal(disks, a, b, t_lo, t_hi, p)) out.portals.push_back(p);
+    if (!make_portal(disks, a, b, right_end, left_end, p)) continue;
+    const int index = static_cast<int>(out.portals.size());
+    out.portals.push_back(p);
+    if (rt.dimension() == 2) {
+      f->info().portal[static_cast<std::size_t>(i)] = index;
+      const Regular::Face_handle g = f->neighbor(i);
+      g->info().portal[static_cast<std::size_t>(g->index(f))] = index;
+    }
   }
 
-  // Cell -> portals, compressed rows.
-  out.portal_offsets.assign(disks.size() + 1, 0);
-  for (const Portal& p : out.portals) {
-    ++out.portal_offsets[static_cast<std::size_t>(p.cell_a) + 1];
-    ++out.portal_offsets[static_cast<std::size_t>(p.cell_b) + 1];
-  }
-  for (std::size_t i = 0; i < disks.size(); ++i) out.portal_offsets[i + 1] += out.portal_offsets[i];
-  out.portal_ids.assign(static_cast<std::size_t>(out.portal_offsets.back()), -1);
-  std::vector<int> fill(out.portal_offsets.begin(), out.portal_offsets.end() - 1);
-  for (std::size_t k = 0; k < out.portals.size(); ++k) {
-    for (int c : {out.portals[k].cell_a, out.portals[k].cell_b}) {
-      out.portal_ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<int>(k);
+  // Rows: each cell's portals counter-clockwise (the order of its edges around the vertex).
+  std::vector<std::vector<int>> rows(disks.size());
+  if (rt.dimension() == 2) {
+    for (Regular::Vertex_handle v : rt.finite_vertex_handles()) {
+      Regular::Edge_circulator ec = rt.incident_edges(v);
+      const Regular::Edge_circulator done = ec;
+      auto& row = rows[static_cast<std::size_t>(v->info())];
+      do {
+        if (rt.is_infinite(*ec)) continue;
+        const int k = ec->first->info().portal[static_cast<std::size_t>(ec->second)];
+        if (k >= 0) row.push_back(k);
+      } while (++ec != done);
     }
+  } else {
+    for (std::size_t k = 0; k < out.portals.size(); ++k) {
+      rows[static_cast<std::size_t>(out.portals[k].cell_a)].push_back(static_cast<int>(k));
+      rows[static_cast<std::size_t>(out.portals[k].cell_b)].push_back(static_cast<int>(k));
+    }
+  }
+  out.portal_offsets.assign(disks.size() + 1, 0);
+  for (std::size_t c = 0; c < disks.size(); ++c) {
+    out.portal_offsets[c + 1] = out.portal_offsets[c] + static_cast<int>(rows[c].size());
+  }
+  out.portal_ids.reserve(static_cast<std::size_t>(out.portal_offsets.back()));
+  for (const auto& row : rows) out.portal_ids.insert(out.portal_ids.end(), row.begin(), row.end());
+
+  // A cell without portals is either the whole disk (its centre beats every neighbour) or
+  // empty (the disk is covered by others).
+  for (Regular::Vertex_handle v : rt.finite_vertex_handles()) {
+    const auto c = static_cast<std::size_t>(v->info());
+    out.has_cell[c] = 1;
+    if (!rows[c].empty()) continue;
+    const Disk& d = disks[c];
+    bool beats_all = true;
+    if (rt.dimension() >= 1) {
+      Regular::Vertex_circulator vc = rt.incident_vertices(v);
+      const Regular::Vertex_circulator vdone = vc;
+      if (vc != nullptr) {
+        do {
+          if (rt.is_infinite(vc)) continue;
+          const Disk& o = disk_of(vc);
+          if ((d.center - o.center).squaredNorm() - o.radius * o.radius <= -d.radius * d.radius) beats_all = false;
+        } while (++vc != vdone);
+      }
+    }
+    out.isolated[c] = beats_all ? 1 : 0;
   }
   return out;
 }
