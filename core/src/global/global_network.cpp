@@ -8,6 +8,7 @@
 #include "cellfly/core/path_result.hpp"
 #include "cellfly/geometry/segment_disk.hpp"
 #include "interval_search.hpp"
+#include "power_walk.hpp"
 
 namespace cellfly::core::global {
 
@@ -22,7 +23,7 @@ int find_root(std::vector<int>& parent, int i) {
 }
 
 std::vector<int> components(const geometry::CoverageDecomposition& dec) {
-  std::vector<int> parent(dec.cell_count());
+  std::vector<int> parent(dec.station_count());
   std::iota(parent.begin(), parent.end(), 0);
   for (const geometry::Portal& p : dec.portals) {
     parent[static_cast<std::size_t>(find_root(parent, p.cell_a))] = find_root(parent, p.cell_b);
@@ -37,11 +38,27 @@ double length_tolerance(const std::vector<Disk>& disks) {
   return 2.0 * geometry::slack(rmax);
 }
 
+std::vector<std::pair<Vec2, Vec2>> disk_boxes(const geometry::CoverageDecomposition& dec) {
+  std::vector<std::pair<Vec2, Vec2>> boxes;
+  boxes.reserve(dec.station_count());
+  for (const Disk& d : dec.disks) boxes.emplace_back(d.center - Vec2(d.radius, d.radius), d.center + Vec2(d.radius, d.radius));
+  return boxes;
+}
+
+std::vector<std::pair<Vec2, Vec2>> mesh_boxes(const geometry::NavigationMesh& nav) {
+  std::vector<std::pair<Vec2, Vec2>> boxes;
+  boxes.reserve(nav.cells.size());
+  for (std::size_t c = 0; c < nav.cells.size(); ++c) boxes.push_back(nav.bounds(static_cast<int>(c)));
+  return boxes;
+}
+
 }  // namespace
 
 GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav)
     : dec_(geometry::decompose_coverage(disks)),
-      locator_(dec_),
+      nav_(geometry::build_navigation_mesh(dec_)),
+      power_grid_(disk_boxes(dec_), length_tolerance(disks)),
+      mesh_grid_(mesh_boxes(nav_), length_tolerance(disks)),
       component_(components(dec_)),
       uav_(uav),
       tol_(length_tolerance(disks)) {}
@@ -50,7 +67,16 @@ GlobalNetwork::GlobalNetwork(const Scenario& scenario) : GlobalNetwork(scenario.
 
 std::vector<int> GlobalNetwork::cells_at(const Vec2& p) const {
   std::vector<int> cells;
-  const int best = locator_.least_power(p);
+  int best = -1;
+  double best_power = 0.0;
+  for (int c : power_grid_.candidates(p)) {
+    if (!dec_.has_cell[static_cast<std::size_t>(c)] || !dec_.disks[static_cast<std::size_t>(c)].contains(p)) continue;
+    const double pw = dec_.power(c, p);
+    if (best < 0 || pw < best_power) {
+      best = c;
+      best_power = pw;
+    }
+  }
   if (best < 0) return cells;
   // The least-power cell, and every cell reached through a portal that p lies on.
   cells.push_back(best);
@@ -65,6 +91,58 @@ std::vector<int> GlobalNetwork::cells_at(const Vec2& p) const {
   return cells;
 }
 
+std::vector<int> GlobalNetwork::mesh_cells_at(const Vec2& p) const {
+  std::vector<int> cells;
+  for (int c : mesh_grid_.candidates(p)) {
+    if (nav_.contains(c, p, tol_)) cells.push_back(c);
+  }
+  return cells;
+}
+
+void GlobalNetwork::associate(const std::vector<Vec2>& bends, const std::vector<int>& start_cells,
+                              PlanResult& result) const {
+  std::vector<int> sequence;
+  std::vector<Vec2> points{bends.front()};
+  int cell = detail::entering_cell(dec_, start_cells, bends[0], bends[1], tol_);
+  sequence.push_back(cell);
+  detail::LegCells leg;
+  for (std::size_t m = 0; m + 1 < bends.size(); ++m) {
+    const Vec2& p = bends[m];
+    const Vec2& q = bends[m + 1];
+    if (m > 0) {
+      // A bend is a corner on the portal of the cells before and after it.
+      std::vector<int> candidates{cell};
+      for (int pi : dec_.portals_of(cell)) {
+        const geometry::Portal& portal = dec_.portals[static_cast<std::size_t>(pi)];
+        if (geometry::point_segment_distance(p, portal.end0, portal.end1) <= tol_) candidates.push_back(portal.other(cell));
+      }
+      const int next = detail::entering_cell(dec_, candidates, p, q, tol_);
+      if (next != cell) {
+        sequence.push_back(next);
+        points.push_back(p);
+        cell = next;
+      }
+    }
+    if (!detail::walk_leg(dec_, cell, p, q, tol_, leg)) {
+      // Only rounding can make a leg of the optimum leave the coverage: finish in q's cell.
+      const std::vector<int> at_q = cells_at(q);
+      if (!at_q.empty() && std::find(at_q.begin(), at_q.end(), leg.cells.back()) == at_q.end()) {
+        leg.cells.push_back(at_q.front());
+        leg.crossings.push_back(q);
+      }
+    }
+    for (std::size_t k = 0; k < leg.crossings.size(); ++k) {
+      sequence.push_back(leg.cells[k + 1]);
+      points.push_back(leg.crossings[k]);
+    }
+    cell = leg.cells.back();
+  }
+  points.push_back(bends.back());
+  Scenario speed_only;
+  speed_only.uav = uav_;
+  fill_path(result, speed_only, sequence, points);
+}
+
 PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats* stats) const {
   const auto t0 = std::chrono::steady_clock::now();
   QueryStats local;
@@ -74,27 +152,38 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
     r.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
+  const std::vector<int> start_cells = cells_at(start);
+  if (start_cells.empty()) return finish(infeasible_result(PlanStatus::StartUncovered, "global"));
+  const std::vector<int> goal_cells = cells_at(goal);
+  if (goal_cells.empty()) return finish(infeasible_result(PlanStatus::GoalUncovered, "global"));
+  if (component(start_cells.front()) != component(goal_cells.front())) {
+    return finish(infeasible_result(PlanStatus::Disconnected, "global"));
+  }
+  PlanResult result;
+  result.method = "global";
+
+  // The straight segment, when it stays in the coverage.
+  detail::LegCells leg;
+  const int first = detail::entering_cell(dec_, start_cells, start, goal, tol_);
+  if (detail::walk_leg(dec_, first, start, goal, tol_, leg)) {
+    st.straight = true;
+    associate({start, goal}, start_cells, result);
+    return finish(result);
+  }
+
   detail::SearchInput in;
-  in.decomposition = &dec_;
+  in.mesh = &nav_;
   in.start = start;
   in.goal = goal;
   in.tol = tol_;
-  in.start_cells = cells_at(start);
-  if (in.start_cells.empty()) return finish(infeasible_result(PlanStatus::StartUncovered, "global"));
-  in.goal_cells = cells_at(goal);
-  if (in.goal_cells.empty()) return finish(infeasible_result(PlanStatus::GoalUncovered, "global"));
-  if (component(in.start_cells.front()) != component(in.goal_cells.front())) {
-    return finish(infeasible_result(PlanStatus::Disconnected, "global"));
+  in.start_cells = mesh_cells_at(start);
+  in.goal_cells = mesh_cells_at(goal);
+  if (in.start_cells.empty() || in.goal_cells.empty()) {
+    throw std::logic_error("global: a covered point lies in no cell of the navigation mesh");
   }
-
-  Scenario speed_only;
-  speed_only.uav = uav_;
-  PlanResult result;
-  result.method = "global";
   for (int c : in.start_cells) {
     if (std::find(in.goal_cells.begin(), in.goal_cells.end(), c) != in.goal_cells.end()) {
-      // One convex cell holds both: the straight segment.
-      fill_path(result, speed_only, {c}, {start, goal});
+      associate({start, goal}, start_cells, result);  // one convex cell holds both
       return finish(result);
     }
   }
@@ -103,12 +192,13 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
     // Start and goal share a component, so a path exists: losing it is a defect, not a status.
     throw std::logic_error("global: the interval search missed a path between connected cells");
   }
-  fill_path(result, speed_only, path.cells, path.points);
+  associate(path.bends, start_cells, result);
   return finish(result);
 }
 
 std::size_t GlobalNetwork::memory_bytes() const {
-  return dec_.memory_bytes() + locator_.memory_bytes() + component_.capacity() * sizeof(int);
+  return dec_.memory_bytes() + nav_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
+         component_.capacity() * sizeof(int);
 }
 
 }  // namespace cellfly::core::global

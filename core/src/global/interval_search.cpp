@@ -1,14 +1,12 @@
-// Any-angle interval search over the portals of a coverage decomposition, in the manner of
-// Polyanya (Cui, Harabor, Grastien, IJCAI 2017) with convex cells whose walls are circle arcs.
+// Any-angle interval search over the portals of a mesh of convex cells, in the manner of
+// Polyanya (Cui, Harabor, Grastien, IJCAI 2017), with cells whose walls may be circle arcs.
 // Why it is exact: docs/global.md.
 #include "interval_search.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <queue>
-#ifdef CELLFLY_GLOBAL_TRACE
-#include <cstdio>
-#endif
 #include <string>
 #include <unordered_map>
 
@@ -30,7 +28,7 @@ struct Node {
   double hi = 1.0;
   double g = 0.0;  // path length start -> root
   double f = 0.0;  // g + lower bound root -> interval -> goal
-  int root_id = -1;  // -1 for the start, else 2 * portal + end
+  int root_id = -1;  // -1 for the start (see corner_id)
   int portal = -1;
   int next = -1;
   int parent = -1;
@@ -93,18 +91,17 @@ void keep_non_negative(double& lo, double& hi, double f0, double f1, double eps)
 class IntervalSearch {
  public:
   IntervalSearch(const SearchInput& in, QueryStats& stats)
-      : in_(in), dec_(*in.decomposition), stats_(stats), eps_g_(in.tol) {}
+      : in_(in), mesh_(*in.mesh), stats_(stats), eps_g_(in.tol) {}
 
   SearchPath run() {
     for (int c : in_.start_cells) {
-      for (int pi : dec_.portals_of(c)) {
-        const Portal& p = dec_.portals[static_cast<std::size_t>(pi)];
+      for (int pi : mesh_.portals_of(c)) {
+        const Portal& p = portal(pi);
         if (geometry::point_segment_distance(in_.start, p.end0, p.end1) <= in_.tol) continue;
         emit(-1, in_.start, 0.0, pi, 0.0, 1.0, p.other(c), -1);
       }
     }
     push_all();
-    std::vector<int> successors;
     while (!open_.empty()) {
       const OpenEntry top = open_.top();
       open_.pop();
@@ -113,9 +110,6 @@ class IntervalSearch {
         ++stats_.nodes_pruned;
         continue;
       }
-#ifdef CELLFLY_GLOBAL_TRACE
-      if (stats_.nodes_expanded < 200) std::fprintf(stderr, "pop #%d root %d (%.3f,%.3f) portal %d [%.6f,%.6f] next %d g %.6f f %.6f parent %d\n", top.node, n.root_id, n.root.x(), n.root.y(), n.portal, n.lo, n.hi, n.next, n.g, n.f, n.parent);
-#endif
       if (is_goal(n.next)) return finish(top.node);
       // A node with a single successor is expanded at once (nothing else competes with it).
       int current = top.node;
@@ -132,27 +126,35 @@ class IntervalSearch {
 
  private:
   const SearchInput& in_;
-  const geometry::CoverageDecomposition& dec_;
+  const geometry::ConvexMesh& mesh_;
   QueryStats& stats_;
   double eps_g_;
   std::vector<Node> nodes_;
   std::vector<int> fresh_;  // nodes made by the last expansion, not yet on the open list
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
-  std::unordered_map<int, double> root_g_;  // best path length found to each corner
-  std::unordered_map<long long, double> full_view_;  // (root, cell) expanded whole, with g
+  std::unordered_map<int, double> root_g_;                // best path length found to each corner
+  std::unordered_map<std::uint64_t, double> full_view_;  // (root, cell) expanded whole, with g
 
-  [[nodiscard]] long long key(int root_id, int cell) const {
-    return static_cast<long long>(root_id + 1) * static_cast<long long>(dec_.cell_count()) + cell;
+  [[nodiscard]] const Portal& portal(int k) const { return mesh_.portals[static_cast<std::size_t>(k)]; }
+  // The corner at one end of a portal: its vertex id when the mesh numbers corners, else an
+  // id of the portal end (below -1).
+  [[nodiscard]] int corner_id(int k, int end) const {
+    const Portal& p = portal(k);
+    const int v = end == 0 ? p.vertex0 : p.vertex1;
+    return v >= 0 ? v : -2 - (2 * k + end);
+  }
+  [[nodiscard]] static std::uint64_t view_key(int root_id, int cell) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(root_id)) << 32) | static_cast<std::uint32_t>(cell);
   }
 
   [[nodiscard]] bool is_goal(int cell) const {
     return std::find(in_.goal_cells.begin(), in_.goal_cells.end(), cell) != in_.goal_cells.end();
   }
   // A cell with one portal leads nowhere but back.
-  [[nodiscard]] bool dead_end(int cell) const { return dec_.portals_of(cell).size() <= 1 && !is_goal(cell); }
+  [[nodiscard]] bool dead_end(int cell) const { return mesh_.portals_of(cell).size() <= 1 && !is_goal(cell); }
 
   [[nodiscard]] bool dominated(const Node& n) const {
-    if (n.root_id < 0) return false;
+    if (n.root_id == -1) return false;
     const auto it = root_g_.find(n.root_id);
     return it != root_g_.end() && it->second + eps_g_ < n.g;
   }
@@ -176,15 +178,18 @@ class IntervalSearch {
     fresh_.clear();
   }
 
-  void emit(int root_id, const Vec2& root, double g, int portal, double lo, double hi, int next, int parent) {
+  void emit(int root_id, const Vec2& root, double g, int k, double lo, double hi, int next, int parent) {
     if (dead_end(next)) return;
-    const Portal& p = dec_.portals[static_cast<std::size_t>(portal)];
+    const Portal& p = portal(k);
     const double len = p.length();
     if (lo * len <= in_.tol) lo = 0.0;
     if ((1.0 - hi) * len <= in_.tol) hi = 1.0;
     if (lo > hi) return;
     const bool at_corner = (lo == 0.0 && p.corner0) || (hi == 1.0 && p.corner1);
     if ((hi - lo) * len <= in_.tol && !at_corner) return;  // a sliver seen edge-on: covered by its neighbours
+    if (nodes_.size() >= in_.max_nodes) {
+      throw LimitError("global: the interval search exceeded " + std::to_string(in_.max_nodes) + " nodes");
+    }
     Node n;
     n.root = root;
     n.lo = lo;
@@ -192,12 +197,9 @@ class IntervalSearch {
     n.g = g;
     n.f = g + best_via(root, p.point(lo), p.point(hi), in_.goal).h;
     n.root_id = root_id;
-    n.portal = portal;
+    n.portal = k;
     n.next = next;
     n.parent = parent;
-    if (nodes_.size() >= in_.max_nodes) {
-      throw LimitError("global: the interval search exceeded " + std::to_string(in_.max_nodes) + " nodes");
-    }
     nodes_.push_back(n);
     fresh_.push_back(static_cast<int>(nodes_.size() - 1));
     ++stats_.nodes_generated;
@@ -214,7 +216,7 @@ class IntervalSearch {
     if (!same && !claim_root(id, g)) return;
     // The root sees all of the cell: once per (root, cell) is enough, which also ends walks
     // around a point shared by several cells.
-    const auto [it, inserted] = full_view_.try_emplace(key(root_id, n.next), g);
+    const auto [it, inserted] = full_view_.try_emplace(view_key(root_id, n.next), g);
     if (!inserted) {
       if (it->second <= g + eps_g_) {
         ++stats_.nodes_pruned;
@@ -222,22 +224,27 @@ class IntervalSearch {
       }
       it->second = g;
     }
-    for (int pi : dec_.portals_of(n.next)) {
+    for (int pi : mesh_.portals_of(n.next)) {
       if (pi == n.portal) continue;
-      emit(root_id, root, g, pi, 0.0, 1.0, dec_.portals[static_cast<std::size_t>(pi)].other(n.next), index);
+      emit(root_id, root, g, pi, 0.0, 1.0, portal(pi).other(n.next), index);
     }
+  }
+
+  // Whether the part [lo, hi] of portal p is (within tolerance) the single point x.
+  [[nodiscard]] bool only_point(const Portal& p, double lo, double hi, const Vec2& x) const {
+    return (p.point(lo) - x).norm() <= in_.tol && (p.point(hi) - x).norm() <= in_.tol;
   }
 
   void expand(int index) {
     ++stats_.nodes_expanded;
     const Node n = nodes_[static_cast<std::size_t>(index)];
-    const Portal& q = dec_.portals[static_cast<std::size_t>(n.portal)];
+    const Portal& q = portal(n.portal);
     const Vec2 a = q.point(n.lo);
     const Vec2 b = q.point(n.hi);
     const bool a_corner = n.lo == 0.0 && q.corner0;
     const bool b_corner = n.hi == 1.0 && q.corner1;
-    const int a_id = 2 * n.portal;
-    const int b_id = 2 * n.portal + 1;
+    const int a_id = corner_id(n.portal, 0);
+    const int b_id = corner_id(n.portal, 1);
     const Vec2 da = a - n.root;
     const Vec2 db = b - n.root;
     const double c = cross(da, db);
@@ -263,9 +270,9 @@ class IntervalSearch {
     const int l_id = a_right ? b_id : a_id;
     const bool turn_r = (a_right ? a_corner : b_corner) && claim_root(r_id, g_r);
     const bool turn_l = (a_right ? b_corner : a_corner) && claim_root(l_id, g_l);
-    for (int pi : dec_.portals_of(n.next)) {
+    for (int pi : mesh_.portals_of(n.next)) {
       if (pi == n.portal) continue;
-      const Portal& p = dec_.portals[static_cast<std::size_t>(pi)];
+      const Portal& p = portal(pi);
       const int next = p.other(n.next);
       const double r0 = cross(dr, p.end0 - n.root);  // >= 0: on the cone's side of the right ray
       const double r1 = cross(dr, p.end1 - n.root);
@@ -286,67 +293,48 @@ class IntervalSearch {
       if (p.corner1 && (lo > hi || hi < 1.0) && r1 >= -eps_r && l1 <= eps_l) {
         emit(n.root_id, n.root, n.g, pi, 1.0, 1.0, next, index);
       }
+      // Beyond a corner end, the part of the cell the root cannot see through the interval.
+      // (Where that part of a portal is only the corner itself, the root's cone already holds
+      // the corner, and turning there is done from the cone's node.)
       if (turn_r) {
         lo = 0.0;
         hi = 1.0;
-        keep_non_negative(lo, hi, -r0, -r1, eps_r);
-        if (lo <= hi) emit(r_id, r, g_r, pi, lo, hi, next, index);
+        keep_non_negative(lo, hi, -r0, -r1, 0.0);
+        if (lo <= hi && !only_point(p, lo, hi, r)) emit(r_id, r, g_r, pi, lo, hi, next, index);
       }
       if (turn_l) {
         lo = 0.0;
         hi = 1.0;
-        keep_non_negative(lo, hi, l0, l1, eps_l);
-        if (lo <= hi) emit(l_id, l, g_l, pi, lo, hi, next, index);
+        keep_non_negative(lo, hi, l0, l1, 0.0);
+        if (lo <= hi && !only_point(p, lo, hi, l)) emit(l_id, l, g_l, pi, lo, hi, next, index);
       }
     }
   }
 
-  // Where the path leg root -> to crosses the node's portal, within its interval.
-  [[nodiscard]] Vec2 crossing(const Node& n, const Vec2& to) const {
-    const Portal& p = dec_.portals[static_cast<std::size_t>(n.portal)];
-    const Vec2 d = p.end1 - p.end0;
-    const double len2 = d.squaredNorm();
-    if (len2 == 0.0) return p.end0;
-    const Vec2 u = to - n.root;
-    const double den = cross(d, u);
-    double s = 0.0;
-    if (std::abs(den) <= in_.tol * std::sqrt(len2) * u.norm()) {
-      s = (to - p.end0).dot(d) / len2;  // leg along the portal's line
-    } else {
-      s = cross(n.root - p.end0, u) / den;
-    }
-    return p.point(std::clamp(s, n.lo, n.hi));
-  }
-
   SearchPath finish(int last) {
-    std::vector<int> chain;
-    for (int k = last; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent) chain.push_back(k);
-    std::reverse(chain.begin(), chain.end());
-    const Node& final_node = nodes_[static_cast<std::size_t>(chain.back())];
-    const Portal& fp = dec_.portals[static_cast<std::size_t>(final_node.portal)];
+    const Node& final_node = nodes_[static_cast<std::size_t>(last)];
+    const Portal& fp = portal(final_node.portal);
     const Via via = best_via(final_node.root, fp.point(final_node.lo), fp.point(final_node.hi), in_.goal);
-
-    // The bend that ends the straight leg leaving each node's root.
-    std::vector<Vec2> leg_end(chain.size());
-    leg_end.back() = via.straight ? in_.goal : via.point;
-    for (std::size_t m = chain.size() - 1; m-- > 0;) {
-      const Node& here = nodes_[static_cast<std::size_t>(chain[m])];
-      const Node& after = nodes_[static_cast<std::size_t>(chain[m + 1])];
-      leg_end[m] = after.root_id != here.root_id ? after.root : leg_end[m + 1];
-    }
-
     SearchPath out;
     out.found = true;
     out.length = final_node.f;
-    const Node& first = nodes_[static_cast<std::size_t>(chain.front())];
-    out.cells.push_back(dec_.portals[static_cast<std::size_t>(first.portal)].other(first.next));
-    out.points.push_back(in_.start);
-    for (std::size_t m = 0; m < chain.size(); ++m) {
-      const Node& n = nodes_[static_cast<std::size_t>(chain[m])];
-      out.cells.push_back(n.next);
-      out.points.push_back(crossing(n, leg_end[m]));
+    out.bends.push_back(in_.goal);
+    if (!via.straight) out.bends.push_back(via.point);
+    // The roots along the chain, from the last back to the start.
+    int root_id = final_node.root_id;
+    out.bends.push_back(final_node.root);
+    for (int k = final_node.parent; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent) {
+      const Node& n = nodes_[static_cast<std::size_t>(k)];
+      if (n.root_id == root_id) continue;
+      root_id = n.root_id;
+      out.bends.push_back(n.root);
     }
-    out.points.push_back(in_.goal);
+    std::reverse(out.bends.begin(), out.bends.end());
+    // Drop repeated points (a zero-length turn keeps its root, a final turn may be at the root).
+    out.bends.erase(std::unique(out.bends.begin(), out.bends.end(),
+                                [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= in_.tol; }),
+                    out.bends.end());
+    if (out.bends.size() == 1) out.bends.push_back(in_.goal);  // start == goal
     return out;
   }
 };

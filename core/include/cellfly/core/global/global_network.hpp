@@ -3,29 +3,36 @@
 #include <cstddef>
 #include <vector>
 
-#include "cellfly/core/global/cell_locator.hpp"
+#include "cellfly/core/global/box_grid.hpp"
 #include "cellfly/core/plan_result.hpp"
 #include "cellfly/core/scenario.hpp"
 #include "cellfly/geometry/coverage_decomposition.hpp"
+#include "cellfly/geometry/navigation_mesh.hpp"
 
 namespace cellfly::core::global {
 
 /// What one query did (for benchmarks and tests).
 struct QueryStats {
+  bool straight = false;     ///< answered by the straight segment, without search
   long nodes_generated = 0;  ///< search nodes (root, interval) created
   long nodes_expanded = 0;   ///< nodes whose successors were computed
   long nodes_pushed = 0;     ///< nodes put on the open list
-  long nodes_pruned = 0;     ///< dropped because their root was reached more cheaply
+  long nodes_pruned = 0;     ///< dropped as dominated (root reached more cheaply, or seen)
 };
 
 /// The exact shortest path inside the union of coverage disks, for many queries on one
-/// network. Construction decomposes the coverage into convex power cells with portals
-/// (geometry::decompose_coverage), labels connected components and builds point location;
-/// each query is an any-angle interval search over the portals (docs/global.md):
-/// search nodes are a root (start or a corner of the union) and an interval of a portal
-/// seen from it; successors are projected through the convex next cell and turn only at
-/// interval ends that are corners; A* with the admissible distance root -> interval -> goal
-/// stops at the first goal cell taken off the open list, with the exact optimum.
+/// network. Construction (docs/global.md):
+///  - decomposes the coverage into convex power cells K_l = PowerCell(l) ∩ D_l with portals
+///    on shared radical-axis segments (geometry::decompose_coverage): the nearest-GBS
+///    association, connected components and the coverage boundary's corners;
+///  - builds the navigation mesh (geometry::build_navigation_mesh): convex cells whose
+///    vertices are all corners of the boundary;
+///  - builds point location for both.
+/// A query is an any-angle interval search over the navigation mesh's portals: search nodes
+/// are a root (start or corner) and an interval of a portal it sees; successors are projected
+/// through the convex next cell and turn only at corners; A* with the admissible distance
+/// root -> interval -> goal stops at the first goal cell taken off the open list, with the
+/// optimum. The path found is then walked through the power cells for its association.
 class GlobalNetwork {
  public:
   explicit GlobalNetwork(const std::vector<Disk>& disks, UavParams uav = {});
@@ -36,20 +43,27 @@ class GlobalNetwork {
   /// pairs get the status AssociationGraph::feasibility would give.
   [[nodiscard]] PlanResult query(const Vec2& start, const Vec2& goal, QueryStats* stats = nullptr) const;
 
-  /// The cells whose closure contains p (empty when p is not covered).
+  /// The power cells whose closure contains p (empty when p is not covered).
   [[nodiscard]] std::vector<int> cells_at(const Vec2& p) const;
+  /// The navigation-mesh cells whose closure contains p.
+  [[nodiscard]] std::vector<int> mesh_cells_at(const Vec2& p) const;
 
   [[nodiscard]] const geometry::CoverageDecomposition& decomposition() const { return dec_; }
+  [[nodiscard]] const geometry::NavigationMesh& mesh() const { return nav_; }
   [[nodiscard]] int component(int cell) const { return component_[static_cast<std::size_t>(cell)]; }
   /// Bytes held by the preprocessed structures.
   [[nodiscard]] std::size_t memory_bytes() const;
 
  private:
   geometry::CoverageDecomposition dec_;
-  CellLocator locator_;
+  geometry::NavigationMesh nav_;
+  BoxGrid power_grid_;
+  BoxGrid mesh_grid_;
   std::vector<int> component_;
   UavParams uav_;
   double tol_ = 0.0;  // length tolerance of the predicates, metres
+
+  void associate(const std::vector<Vec2>& bends, const std::vector<int>& start_cells, PlanResult& result) const;
 };
 
 }  // namespace cellfly::core::global
