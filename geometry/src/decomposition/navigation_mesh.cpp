@@ -9,9 +9,9 @@
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/spatial_sort.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <deque>
@@ -158,7 +158,8 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
     }
   }
 
-  // The constrained triangulation, vertices inserted in spatial order.
+  // The constrained triangulation, vertices inserted in spatial order (a point met twice is
+  // one vertex, named by the corner inserted first).
   std::vector<std::pair<Point, int>> points;
   points.reserve(mesh.vertices.size());
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
@@ -171,10 +172,9 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
   std::vector<int> alias(mesh.vertices.size());
   Cdt::Face_handle hint;
   for (const auto& [pt, id] : points) {
+    const std::size_t before = cdt.number_of_vertices();
     const Cdt::Vertex_handle vh = cdt.insert(pt, hint);
-    if (vh->info() < 0 || vh->info() >= static_cast<int>(mesh.vertices.size()) || handle[static_cast<std::size_t>(vh->info())] != vh) {
-      vh->info() = id;  // a new vertex (info of a fresh vertex is unset)
-    }
+    if (cdt.number_of_vertices() > before) vh->info() = id;  // a new vertex
     handle[static_cast<std::size_t>(id)] = vh;
     alias[static_cast<std::size_t>(id)] = vh->info();
     hint = vh->face();
@@ -202,20 +202,33 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
 
   // Triangles of the domain (odd nesting level), then their shared edges.
   auto vertex_id = [&](Cdt::Face_handle f, int i) { return f->vertex(i)->info(); };
+  std::vector<std::pair<long long, int>> chord_side;  // chord -> the domain triangle along it
+  chord_side.reserve(arcs.size());
+  mesh.cells.reserve(2 * cdt.number_of_faces() / 2 + arcs.size() + disk_stations.size() + 1);
+  mesh.portals.reserve(3 * cdt.number_of_faces() / 2 + arcs.size() + 1);
   if (cdt.dimension() == 2) {
     for (Cdt::Face_handle f : cdt.finite_face_handles()) {
       if (f->info().level % 2 != 1) continue;
       f->info().cell = static_cast<int>(mesh.cells.size());
       NavigationMesh::Cell cell;
       cell.kind = NavigationMesh::Kind::Triangle;
-      for (int k = 0; k < 3; ++k) cell.pts[static_cast<std::size_t>(k)] = mesh.vertices[static_cast<std::size_t>(vertex_id(f, k))];
+      for (int k = 0; k < 3; ++k) {
+        const Point& pt = f->vertex(k)->point();
+        cell.pts[static_cast<std::size_t>(k)] = Vec2(pt.x(), pt.y());
+      }
       mesh.cells.push_back(cell);
     }
     for (Cdt::Face_handle f : cdt.finite_face_handles()) {
       if (f->info().cell < 0) continue;
       for (int i = 0; i < 3; ++i) {
         const Cdt::Face_handle g = f->neighbor(i);
-        if (cdt.is_constrained(Cdt::Edge(f, i)) || g->info().cell < f->info().cell) continue;
+        if (cdt.is_constrained(Cdt::Edge(f, i))) {
+          const int u = vertex_id(f, Cdt::ccw(i));
+          const int w = vertex_id(f, Cdt::cw(i));
+          chord_side.emplace_back(chord_key(std::min(u, w), std::max(u, w)), f->info().cell);
+          continue;
+        }
+        if (g->info().cell < f->info().cell) continue;
         if (g->info().cell < 0) throw std::logic_error("navigation mesh: the domain leaks across an unconstrained edge");
         Portal p;
         p.cell_a = f->info().cell;
@@ -229,6 +242,12 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
       }
     }
   }
+
+  std::sort(chord_side.begin(), chord_side.end());
+  auto triangle_along = [&](long long key) {
+    const auto it = std::lower_bound(chord_side.begin(), chord_side.end(), std::make_pair(key, -1));
+    return it != chord_side.end() && it->first == key ? it->second : -1;
+  };
 
   // Caps (and whole disks), joined through their chord to the triangle on its other side, or
   // to the cap across a doubled chord.
@@ -269,14 +288,10 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
       if (!first) add_portal(it->second, index, a.from, a.to);
       continue;
     }
-    Cdt::Face_handle f;
-    int i = 0;
-    if (!cdt.is_edge(handle[static_cast<std::size_t>(a.from)], handle[static_cast<std::size_t>(a.to)], f, i)) {
-      throw std::logic_error("navigation mesh: a chord of the coverage boundary passes through a corner");
+    const int triangle = triangle_along(key);
+    if (triangle < 0) {
+      throw std::logic_error("navigation mesh: a chord of the coverage boundary borders no triangle of the domain");
     }
-    int triangle = f->info().cell;
-    if (triangle < 0) triangle = f->neighbor(i)->info().cell;
-    if (triangle < 0) throw std::logic_error("navigation mesh: a chord borders no triangle of the domain");
     add_portal(index, triangle, a.from, a.to);
   }
   for (int s : disk_stations) {
