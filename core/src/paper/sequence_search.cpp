@@ -18,6 +18,7 @@ namespace {
 // Iteration settings for bounding a partial sequence: any path gives a valid bound, so a
 // looser, shorter run is enough.
 constexpr AlternatingOptions kPrefixIteration{1e-9, 200};
+constexpr double kPruneMargin = 1e-9;
 
 struct Partial {
   std::vector<int> sequence;
@@ -50,9 +51,10 @@ class Search {
     return result_.found ? result_.best.length : std::numeric_limits<double>::infinity();
   }
 
-  // A bound that rounding cannot push above the true optimum of a sequence it stands for.
+  // A partial sequence is dropped when no completion can beat the best by more than
+  // kPruneMargin relative: the answer is then within that margin of the exhaustive one.
   [[nodiscard]] bool cannot_beat_best(double bound) const {
-    return bound - 1e-9 * std::max(1.0, std::abs(bound)) >= best_length();
+    return bound >= best_length() * (1.0 - kPruneMargin);
   }
 
   void evaluate(const std::vector<int>& sequence) {
