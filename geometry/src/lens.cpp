@@ -1,4 +1,5 @@
 #include "cellfly/geometry/lens.hpp"
+#include "cellfly/geometry/prepared_lens.hpp"
 
 #include <algorithm>
 
@@ -27,18 +28,27 @@ Lens::CentreLineEnds Lens::centre_line_ends(const Vec2& fallback_direction) cons
   return {a.center + dir * hi, a.center + dir * lo};
 }
 
-Vec2 Lens::minimise_linear(const Vec2& c) const {
+namespace {
+
+// A linear function over the intersection of two disks is minimised at the extreme point
+// of one disk when that point lies in the other, and otherwise at a corner.
+Vec2 minimise_linear_over(const Lens& lens, const CircleIntersection& corners, const Vec2& c) {
   const double norm = c.norm();
-  if (norm == 0.0) return centre_line_ends(Vec2(1.0, 0.0)).on_a;
+  if (norm == 0.0) return lens.centre_line_ends(Vec2(1.0, 0.0)).on_a;
   const Vec2 toward = -c / norm;
-  const Vec2 extreme_a = a.center + a.radius * toward;
-  if (b.contains(extreme_a)) return extreme_a;
-  const Vec2 extreme_b = b.center + b.radius * toward;
-  if (a.contains(extreme_b)) return extreme_b;
-  const CircleIntersection cs = corners();
-  if (cs.count == 0) return extreme_a;  // empty lens: no meaningful answer
-  if (cs.count == 1) return cs.points[0];
-  return c.dot(cs.points[0]) <= c.dot(cs.points[1]) ? cs.points[0] : cs.points[1];
+  const Vec2 extreme_a = lens.a.center + lens.a.radius * toward;
+  if (lens.b.contains(extreme_a)) return extreme_a;
+  const Vec2 extreme_b = lens.b.center + lens.b.radius * toward;
+  if (lens.a.contains(extreme_b)) return extreme_b;
+  if (corners.count == 0) return extreme_a;  // empty lens: no meaningful answer
+  if (corners.count == 1) return corners.points[0];
+  return c.dot(corners.points[0]) <= c.dot(corners.points[1]) ? corners.points[0] : corners.points[1];
 }
+
+}  // namespace
+
+Vec2 Lens::minimise_linear(const Vec2& c) const { return minimise_linear_over(*this, corners(), c); }
+
+Vec2 PreparedLens::minimise_linear(const Vec2& c) const { return minimise_linear_over(lens, corners, c); }
 
 }  // namespace cellfly::geometry

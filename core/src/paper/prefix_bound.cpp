@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "cellfly/geometry/lens.hpp"
+#include "cellfly/geometry/prepared_lens.hpp"
 
 namespace cellfly::core::paper {
 
@@ -20,7 +20,7 @@ Vec2 into_unit_ball(const Vec2& v) {
 
 // Supergradient steps on the dual (Polyak's rule, aiming at the primal length) repair y
 // where legs vanish and the iteration's directions say nothing.
-constexpr int kRepairSteps = 30;
+constexpr int kRepairSteps = 100;
 
 }  // namespace
 
@@ -29,9 +29,9 @@ double prefix_lower_bound(const SequenceProblem& prefix, const std::vector<Vec2>
   // sum_n |u_n - u_{n-1}| >= y_K . goal - y_1 . start + sum_n (y_n - y_{n+1}) . u_n
   // >= ... + sum_n min over lens n of (y_n - y_{n+1}) . u.   Valid for every such y.
   const std::size_t k = prefix.disks.size();
-  std::vector<geometry::Lens> lenses;
+  std::vector<geometry::PreparedLens> lenses;
   lenses.reserve(k > 0 ? k - 1 : 0);
-  for (std::size_t n = 0; n + 1 < k; ++n) lenses.push_back({prefix.disks[n], prefix.disks[n + 1]});
+  for (std::size_t n = 0; n + 1 < k; ++n) lenses.emplace_back(prefix.disks[n], prefix.disks[n + 1]);
 
   std::vector<Vec2> y(k);
   for (std::size_t n = 0; n + 1 < k; ++n) y[n] = unit_or_zero(points[n + 1] - points[n]);
