@@ -1,6 +1,11 @@
 // The seed's planner: the per-sequence iteration and whole plans with branch and bound.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+
+#include "cellfly/core/scenario_error.hpp"
+
 #include "cellfly/core/association_graph.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
 #include "fixtures.hpp"
@@ -23,24 +28,41 @@ BENCHMARK(BM_AlternatingIteration)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benc
 
 bool feasible(const core::Scenario& sc) { return core::AssociationGraph(sc).feasibility() == core::PlanStatus::Planned; }
 
-// Mean over a pool of 32 seeded feasible instances per L (one plan per benchmark iteration).
+// One pass over 64 seeded feasible instances per L: the distribution of plan times (the mean
+// alone hides the heavy tail of dense layouts, where many sequences tie).
 void plan_pool(benchmark::State& state, core::Layout layout) {
-  const auto pool = bench::paper_instances(static_cast<std::size_t>(state.range(0)), 32, feasible, layout);
-  std::size_t i = 0;
-  long evaluated = 0;
+  const auto pool = bench::paper_instances(static_cast<std::size_t>(state.range(0)), 64, feasible, layout);
+  std::vector<double> ms;
+  double sequences = 0.0;
+  int limit_hits = 0;
   for (auto _ : state) {
-    core::paper::PaperPlanner planner;
-    const auto r = planner.plan(pool[i++ % pool.size()]);
-    evaluated += r.stats.sequences_evaluated;
-    benchmark::DoNotOptimize(r.length);
+    ms.clear();
+    for (const core::Scenario& sc : pool) {
+      core::paper::PaperPlanner planner;
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        const auto r = planner.plan(sc);
+        sequences += static_cast<double>(r.stats.sequences_evaluated);
+        benchmark::DoNotOptimize(r.length);
+      } catch (const core::LimitError&) {
+        ++limit_hits;
+      }
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
   }
-  state.counters["sequences_per_plan"] = static_cast<double>(evaluated) / static_cast<double>(state.iterations());
+  std::sort(ms.begin(), ms.end());
+  auto at = [&](double q) { return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))]; };
+  state.counters["median_ms"] = at(0.5);
+  state.counters["p90_ms"] = at(0.9);
+  state.counters["max_ms"] = ms.back();
+  state.counters["seq_per_plan"] = sequences / static_cast<double>(pool.size());
+  state.counters["limit_hits"] = limit_hits;
 }
 
 void BM_PaperPlanUniform(benchmark::State& state) { plan_pool(state, core::Layout::Uniform); }
 void BM_PaperPlanHex(benchmark::State& state) { plan_pool(state, core::Layout::Hex); }
-BENCHMARK(BM_PaperPlanUniform)->DenseRange(10, 30, 5)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PaperPlanHex)->DenseRange(10, 30, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperPlanUniform)->DenseRange(10, 30, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperPlanHex)->DenseRange(10, 30, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
