@@ -3,12 +3,14 @@
 #include <stdexcept>
 
 #include "cellfly/core/paper/paper_planner.hpp"
+#include "cellfly/core/visibility/visibility_planner.hpp"
 
 namespace cellfly::core {
 
 std::vector<MethodInfo> method_list() {
   return {
       {"paper", "the seed's Algorithm 1: sequence search with branch and bound, alternating handover iteration"},
+      {"visibility", "reference exact optimum: visibility graph on the corners of the coverage union, A*"},
   };
 }
 
@@ -21,6 +23,7 @@ std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions
     s.iteration = {o.tolerance, o.max_iterations};
     return std::make_unique<paper::PaperPlanner>(s);
   }
+  if (name == "visibility") return std::make_unique<visibility::VisibilityPlanner>();
   std::string known;
   for (const MethodInfo& m : method_list()) known += (known.empty() ? "" : ", ") + m.name;
   throw std::invalid_argument("unknown method \"" + std::string(name) + "\" (known: " + known + ")");
