@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "cellfly/core/baselines/method1_planner.hpp"
+#include "cellfly/core/baselines/method2_planner.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
 #include "cellfly/core/visibility/visibility_planner.hpp"
 
@@ -11,6 +13,8 @@ std::vector<MethodInfo> method_list() {
   return {
       {"paper", "the seed's Algorithm 1: sequence search with branch and bound, alternating handover iteration"},
       {"visibility", "reference exact optimum: visibility graph on the corners of the coverage union, A*"},
+      {"method1", "baseline Method I of [36]: centre-distance Dijkstra picks one sequence, handovers optimised exactly"},
+      {"method2", "baseline Method II of [36]: Q points per lens, joined when a disk contains both, Dijkstra"},
   };
 }
 
@@ -24,6 +28,12 @@ std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions
     return std::make_unique<paper::PaperPlanner>(s);
   }
   if (name == "visibility") return std::make_unique<visibility::VisibilityPlanner>();
+  if (name == "method1") return std::make_unique<baselines::Method1Planner>();
+  if (name == "method2") {
+    baselines::Method2Options m;
+    m.quantisation = o.quantisation;
+    return std::make_unique<baselines::Method2Planner>(m);
+  }
   std::string known;
   for (const MethodInfo& m : method_list()) known += (known.empty() ? "" : ", ") + m.name;
   throw std::invalid_argument("unknown method \"" + std::string(name) + "\" (known: " + known + ")");

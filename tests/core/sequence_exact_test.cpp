@@ -148,7 +148,7 @@ TEST(SequenceExact, RandomSequencesBetweenPaperAndGlobalOptimum) {
         RC_PRE(c.has_value());
         const SequenceProblem p = make_sequence_problem(c->scenario, c->sequence);
         const SequenceOptimum exact = solve_sequence_exactly(p);
-        RC_ASSERT(exact.certified);
+        RC_ASSERT(exact.length - exact.lower_bound <= 1e-8 * exact.length);
         RC_ASSERT(std::abs(exact.length - polyline_length(exact.points)) <= 1e-9 * exact.length + 1e-12);
         for (std::size_t n = 1; n < p.disks.size(); ++n) RC_ASSERT((geometry::Lens{p.disks[n - 1], p.disks[n]}.contains(exact.points[n])));
         // Points within tolerance of a disk count as inside it, so other methods may be

@@ -52,7 +52,10 @@ class Barrier {
         out.points = u_;
         out.length = length;
       }
-      out.lower_bound = std::max(out.lower_bound, dual_lower_bound(p_, dual_estimate()));
+      // Two valid bounds: the barrier's dual estimate, and the directions of the current
+      // path's legs (tight once the points sit at the optimum's corners).
+      out.lower_bound = std::max({out.lower_bound, dual_lower_bound(p_, dual_estimate()),
+                                  dual_lower_bound(p_, leg_directions(p_, u_))});
       if (out.length - out.lower_bound <= o_.gap_tolerance * out.length || mu_ < floor_mu) break;
       mu_ *= 0.1;
     }
@@ -60,11 +63,45 @@ class Barrier {
   }
 
  private:
+  // The dual estimate y_n = d_n / t_n of each leg. A leg much shorter than the path (a handover
+  // point shared by several lenses) has a difference d_n lost in rounding; there y comes instead
+  // from stationarity at the points, y_{k+1} = y_k + mu grad(disk barriers at u_k), carried
+  // from the nearest long leg. Any |y| <= 1 gives a valid bound, so norms are clipped at 1.
   [[nodiscard]] std::vector<Vec2> dual_estimate() const {
     std::vector<Vec2> y(n_);
+    std::vector<char> accurate(n_);
+    const double scale = polyline_length(u_) + p_.disks.front().radius;
     for (std::size_t k = 1; k <= n_; ++k) {
       const Vec2 d = u_[k] - u_[k - 1];
       y[k - 1] = d / (mu_ + std::sqrt(mu_ * mu_ + d.squaredNorm()));
+      accurate[k - 1] = d.norm() > 1e-7 * scale ? 1 : 0;
+    }
+    // Barrier gradient at point k (1..N-1), or nothing at a fixed point.
+    auto push = [&](std::size_t k, Vec2& out) {
+      if (fixed_[k]) return false;
+      Vec2 g(0.0, 0.0);
+      for (const Disk* d : {&p_.disks[k - 1], &p_.disks[k]}) g += mu_ * 2.0 * (u_[k] - d->center) / disk_slack(*d, u_[k]);
+      out = g;
+      return true;
+    };
+    for (std::size_t a = 0; a < n_;) {
+      if (accurate[a]) {
+        ++a;
+        continue;
+      }
+      std::size_t b = a;
+      while (b < n_ && !accurate[b]) ++b;
+      Vec2 g;
+      if (a > 0) {
+        for (std::size_t j = a; j < b && push(j, g); ++j) y[j] = y[j - 1] + g;  // point j joins legs j-1, j
+      } else if (b < n_) {
+        for (std::size_t j = b; j-- > a && push(j + 1, g);) y[j] = y[j + 1] - g;
+      }
+      a = b;
+    }
+    for (Vec2& v : y) {
+      const double len = v.norm();
+      if (len > 1.0) v /= len;
     }
     return y;
   }
