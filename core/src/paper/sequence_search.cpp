@@ -1,6 +1,7 @@
 #include "cellfly/core/paper/sequence_search.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <queue>
@@ -8,6 +9,8 @@
 
 #include "cellfly/core/paper/prefix_bound.hpp"
 #include "cellfly/core/scenario_error.hpp"
+#include "cellfly/core/sequence_exact/bend_point_graph.hpp"
+#include "cellfly/core/sequence_exact/dual_bound.hpp"
 #include "cellfly/core/sequence_problem.hpp"
 #include "cellfly/geometry/lens.hpp"
 
@@ -24,10 +27,16 @@ struct Partial {
   std::vector<int> sequence;
   std::vector<Vec2> handovers;  // u_1..u_{k-1} of the relaxed prefix, for warm starts
   double bound = 0.0;
+  long rank = 0;  // the bound quantised to kPruneMargin of the start-goal scale, for ordering
 };
 
+// Smallest bound first; among bounds equal to the pruning margin, the shorter sequence first:
+// it is the likelier to reach the goal without redundant stations, on which the iteration
+// tends to stall, and so to give a tight incumbent early.
 struct ByBound {
   bool operator()(const std::shared_ptr<Partial>& a, const std::shared_ptr<Partial>& b) const {
+    if (a->rank != b->rank) return a->rank > b->rank;
+    if (a->sequence.size() != b->sequence.size()) return a->sequence.size() > b->sequence.size();
     return a->bound > b->bound;
   }
 };
@@ -35,7 +44,11 @@ struct ByBound {
 class Search {
  public:
   Search(const Scenario& sc, const AssociationGraph& g, const SequenceSearchOptions& o)
-      : sc_(sc), graph_(g), options_(o), in_sequence_(sc.stations.size(), 0) {}
+      : sc_(sc),
+        graph_(g),
+        options_(o),
+        in_sequence_(sc.stations.size(), 0),
+        rank_quantum_(kPruneMargin * std::max(1.0, (sc.goal - sc.start).norm())) {}
 
   SequenceSearchResult run() {
     if (options_.branch_and_bound) {
@@ -94,7 +107,25 @@ class Search {
     r.points.pop_back();
     node->bound = prefix_lower_bound(prefix, r.points);
     node->handovers.assign(r.points.begin() + 1, r.points.end());
+    if (!cannot_beat_best(node->bound)) node->bound = std::max(node->bound, exact_prefix_bound(prefix));
+    node->rank = static_cast<long>(std::floor(node->bound / rank_quantum_));
     return node;
+  }
+
+  // A tighter proved bound on the relaxed prefix (the last leg is freed by appending a virtual
+  // disk that contains the last disk and the goal): the dual bound at the shortest path over
+  // the bend points, with the zero-length runs' directions chosen to maximise it. Used only
+  // where the cheap bound cannot prune: near-ties with the incumbent, where the iteration's
+  // own directions are poor.
+  double exact_prefix_bound(const SequenceProblem& prefix) const {
+    SequenceProblem relaxed = prefix;
+    const Disk& last = prefix.disks.back();
+    if (!last.contains(prefix.goal)) {
+      relaxed.disks.push_back({prefix.goal, (prefix.goal - last.center).norm() + 2.0 * last.radius});
+    }
+    const sequence_exact::BendPointPath path = sequence_exact::shortest_bend_point_path(relaxed);
+    if (!path.found) return 0.0;
+    return sequence_exact::dual_lower_bound(relaxed, sequence_exact::leg_directions(relaxed, path.points));
   }
 
   void best_first() {
@@ -152,6 +183,7 @@ class Search {
   const SequenceSearchOptions& options_;
   std::vector<char> in_sequence_;
   std::vector<int> path_;
+  double rank_quantum_;
   SequenceSearchResult result_;
 };
 
