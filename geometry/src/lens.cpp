@@ -11,7 +11,16 @@ std::optional<Interval> Lens::clip(const Vec2& p, const Vec2& q) const {
   if (!in_b) return std::nullopt;
   const Interval both{std::max(in_a->lo, in_b->lo), std::min(in_a->hi, in_b->hi)};
   if (both.empty()) return std::nullopt;
-  return both;
+  // Tolerant ends lie up to the slack outside the circles: an iteration that puts handover
+  // points there and feeds them back drifts outward (math.md section 8). Use the true chord.
+  const auto strict_a = segment_disk_interval_strict(p, q, a);
+  const auto strict_b = segment_disk_interval_strict(p, q, b);
+  if (strict_a && strict_b) {
+    const Interval strict{std::max(strict_a->lo, strict_b->lo), std::min(strict_a->hi, strict_b->hi)};
+    if (!strict.empty()) return strict;
+  }
+  const double mid = 0.5 * (both.lo + both.hi);
+  return Interval{mid, mid};
 }
 
 Lens::CentreLineEnds Lens::centre_line_ends(const Vec2& fallback_direction) const {

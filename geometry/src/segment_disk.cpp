@@ -5,10 +5,11 @@
 
 namespace cellfly::geometry {
 
-std::optional<Interval> segment_disk_interval(const Vec2& p, const Vec2& q, const Disk& d) {
+namespace {
+
+std::optional<Interval> interval_within(const Vec2& p, const Vec2& q, const Vec2& center, double r) {
   const Vec2 f = q - p;
-  const Vec2 m = p - d.center;
-  const double r = d.radius + slack(d.radius);
+  const Vec2 m = p - center;
   const double a = f.squaredNorm();
   const double c = m.squaredNorm() - r * r;
   if (a <= 1e-300) {
@@ -35,6 +36,16 @@ std::optional<Interval> segment_disk_interval(const Vec2& p, const Vec2& q, cons
   const Interval out{std::max(0.0, s1), std::min(1.0, s2)};
   if (out.empty()) return std::nullopt;
   return out;
+}
+
+}  // namespace
+
+std::optional<Interval> segment_disk_interval(const Vec2& p, const Vec2& q, const Disk& d) {
+  return interval_within(p, q, d.center, d.radius + slack(d.radius));
+}
+
+std::optional<Interval> segment_disk_interval_strict(const Vec2& p, const Vec2& q, const Disk& d) {
+  return interval_within(p, q, d.center, d.radius);
 }
 
 double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q) {

@@ -18,7 +18,10 @@ struct Lens {
   /// The corners: intersection points of the two circles (none when nested or disjoint).
   [[nodiscard]] CircleIntersection corners() const { return intersect_circles(a, b); }
 
-  /// The part of the segment pq inside the lens, or nothing.
+  /// The part of the segment pq inside the lens, or nothing. Whether the segment meets the
+  /// lens is decided with tolerance; the interval is that of the true circles (so that points
+  /// built from its ends stay inside both disks), or, when the segment only touches the lens
+  /// within tolerance, the single parameter in the middle of the tolerant overlap.
   [[nodiscard]] std::optional<Interval> clip(const Vec2& p, const Vec2& q) const;
 
   /// The two ends of the lens's chord along the line of centres, from the paper's initial

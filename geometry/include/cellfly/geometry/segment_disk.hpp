@@ -16,6 +16,9 @@ struct Interval {
 /// The parameters s in [0, 1] for which p + s (q - p) lies in the disk (with tolerance),
 /// or nothing when the segment misses it. A zero-length segment gives [0, 1] or nothing.
 std::optional<Interval> segment_disk_interval(const Vec2& p, const Vec2& q, const Disk& d);
+/// The same with no tolerance: the chord of the true circle (double arithmetic, not exact).
+/// Points constructed from it lie on or inside the circle up to rounding, not up to the slack.
+std::optional<Interval> segment_disk_interval_strict(const Vec2& p, const Vec2& q, const Disk& d);
 
 /// Distance from point x to the segment pq.
 double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q);
