@@ -11,6 +11,7 @@ option(CELLFLY_BUILD_TESTS "Build the test suite" ${CELLFLY_IS_TOP_LEVEL})
 option(CELLFLY_BUILD_BENCH "Build the benchmarks" ${CELLFLY_IS_TOP_LEVEL})
 option(CELLFLY_BUILD_CLI "Build the cellfly command" ON)
 option(CELLFLY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CELLFLY_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see scripts/fuzz)" OFF)
 option(CELLFLY_WERROR "Treat warnings as errors on cellfly's own targets" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

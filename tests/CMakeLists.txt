@@ -30,6 +30,10 @@ if(CELLFLY_BUILD_CLI)
   endif()
 endif()
 
+if(CELLFLY_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 if(CELLFLY_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
