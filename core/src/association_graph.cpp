@@ -18,13 +18,18 @@ std::vector<std::vector<int>> overlap_lists(const Scenario& sc) {
   double rmax = 0.0;
   for (const Station& s : sc.stations) rmax = std::max(rmax, s.radius);
   const double cell = std::max(2.0 * rmax, 1e-9);
-  auto key = [](long long ix, long long iy) { return ix * 73856093LL ^ iy * 19349663LL; };
+  // Unsigned: the products wrap instead of overflowing (cells reach 5e11 at |x| = 1e9, R = 1e-3).
+  auto key = [](long long ix, long long iy) {
+    return static_cast<long long>(static_cast<unsigned long long>(ix) * 73856093ULL ^
+                                  static_cast<unsigned long long>(iy) * 19349663ULL);
+  };
+  // Clamped before the conversion, which is undefined beyond the range of long long.
+  auto cell_of = [cell](double v) { return static_cast<long long>(std::clamp(std::floor(v / cell), -0x1p62, 0x1p62)); };
   std::unordered_map<long long, std::vector<int>> grid;
   std::vector<std::pair<long long, long long>> cells(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& p = sc.stations[i].position;
-    cells[i] = {static_cast<long long>(std::floor(p.x() / cell)),
-                static_cast<long long>(std::floor(p.y() / cell))};
+    cells[i] = {cell_of(p.x()), cell_of(p.y())};
     grid[key(cells[i].first, cells[i].second)].push_back(static_cast<int>(i));
   }
   for (std::size_t i = 0; i < n; ++i) {

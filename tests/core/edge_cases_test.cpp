@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cellfly/core/association_graph.hpp"
 #include "cellfly/core/generators/instance_generator.hpp"
 #include "cellfly/core/paper/alternating_iteration.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
@@ -190,3 +191,19 @@ TEST(EdgeCases, DiskInsideAnother) {
 
 }  // namespace
 }  // namespace cellfly::core::paper
+
+namespace cellfly::core {
+namespace {
+
+// Opposite corners of the loader's range with the smallest radius: the overlap grid has
+// 1e12 cells per axis, and its hash must not overflow (a finding of the UBSan build).
+TEST(EdgeCases, GridAtTheCoordinateLimits) {
+  const Scenario sc = make_scenario({{1e9, 1e9}, {-1e9, -1e9}, {1e9, 1e9 - 1.5e-3}}, 1e-3, {1e9, 1e9}, {1e9, 1e9 - 2e-3});
+  const AssociationGraph g(sc);
+  EXPECT_EQ(g.neighbours(0), (std::vector<int>{2}));
+  EXPECT_TRUE(g.neighbours(1).empty());
+  EXPECT_EQ(g.feasibility(), PlanStatus::Planned);
+}
+
+}  // namespace
+}  // namespace cellfly::core

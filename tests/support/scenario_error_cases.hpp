@@ -4,6 +4,7 @@
 // "<source>: "). Shared by the loader tests (tests/core) and the command tests (tests/cli);
 // docs/errors.md lists the same table.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct ScenarioErrorCase {
   std::string message;  ///< expected message after "<source>: "
   bool prefix = false;  ///< message is a prefix (the rest is the JSON library's own wording)
 };
+
+// gtest prints parameters in test listings: the label, not the bytes.
+inline void PrintTo(const ScenarioErrorCase& c, std::ostream* os) { *os << c.label; }
 
 inline std::string with_stations(const std::string& rest) {
   return R"({"stations": [[0, 0], [800, 0]], )" + rest + "}";

@@ -61,7 +61,7 @@ Scenario generate_instance(const LayoutOptions& o, std::uint64_t seed) {
   sc.name = std::string(to_string(o.layout)) + "-L" + std::to_string(o.stations) + "-seed" + std::to_string(seed);
 
   // Covered points: a random station, then a uniform point of its disk.
-  auto covered_point = [&] {
+  auto covered_point = [&]() -> Vec2 {  // a Vec2, not an Eigen expression of dead temporaries
     const auto i = static_cast<std::size_t>(rng.uniform() * static_cast<double>(sites.size()));
     return sites[std::min(i, sites.size() - 1)] + in_unit_disk(rng) * o.radius;
   };
