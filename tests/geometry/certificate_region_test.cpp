@@ -26,6 +26,7 @@ TEST(HandoverRegionCertificate, TouchingDisksAreTangentEvenWithZeroTolerance) {
   EXPECT_TRUE(r.tangent);
   EXPECT_FALSE(r.near_tangent);
   EXPECT_EQ(r.gap, 0.0);
+  EXPECT_STREQ(to_string(r.relation), "external-tangent");
 }
 
 // At km scale: R = 500 with centres exactly 1000 apart touch; one ulp further they do not.

@@ -32,6 +32,24 @@ exact::RegionShape shape_of(const exact::Relation& r, const Disk& a, const Disk&
 
 }  // namespace
 
+const char* to_string(CircleRelation relation) {
+  switch (relation) {
+    case CircleRelation::Separate:
+      return "separate";
+    case CircleRelation::ExternalTangent:
+      return "external-tangent";
+    case CircleRelation::Crossing:
+      return "crossing";
+    case CircleRelation::InternalTangent:
+      return "internal-tangent";
+    case CircleRelation::Nested:
+      return "nested";
+    case CircleRelation::Coincident:
+      break;
+  }
+  return "coincident";
+}
+
 const char* to_string(HandoverPointKind kind) {
   switch (kind) {
     case HandoverPointKind::NonTurning:

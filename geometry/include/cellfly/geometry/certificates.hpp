@@ -56,6 +56,8 @@ struct RegionCheck {
   double gap = 0.0;           ///< |g_b - g_a| - (R_a + R_b): negative when the disks overlap
   double tolerance = 0.0;
 };
+const char* to_string(CircleRelation relation);  ///< "separate", "external-tangent", ...
+
 RegionCheck certify_handover_region(const Disk& a, const Disk& b, const CertificateTolerance& tol = {});
 
 // ---- 2. membership -------------------------------------------------------------------------
