@@ -18,6 +18,7 @@ namespace {
 // Iteration settings for bounding a partial sequence: any path gives a valid bound, so a
 // looser, shorter run is enough.
 constexpr AlternatingOptions kPrefixIteration{1e-9, 200};
+constexpr double kPruneMargin = 1e-9;
 
 struct Partial {
   std::vector<int> sequence;
@@ -50,17 +51,20 @@ class Search {
     return result_.found ? result_.best.length : std::numeric_limits<double>::infinity();
   }
 
-  // A bound that rounding cannot push above the true optimum of a sequence it stands for.
+  // A partial sequence is dropped when no completion can beat the best by more than
+  // kPruneMargin relative: the answer is then within that margin of the exhaustive one.
   [[nodiscard]] bool cannot_beat_best(double bound) const {
-    return bound - 1e-9 * std::max(1.0, std::abs(bound)) >= best_length();
+    return bound >= best_length() * (1.0 - kPruneMargin);
   }
 
-  void evaluate(const std::vector<int>& sequence, const std::vector<Vec2>* warm) {
+  void evaluate(const std::vector<int>& sequence) {
     if (result_.evaluated.size() >= options_.max_sequences) {
       throw LimitError("paper: more than " + std::to_string(options_.max_sequences) +
                        " candidate sequences; raise --max-sequences or use --method global");
     }
-    AlternatingResult r = alternate_handovers(make_sequence_problem(sc_, sequence), options_.iteration, warm);
+    // Complete sequences start cold, from the paper's centre-line points, so that the reported
+    // iteration counts are the paper's own (warm starts serve only the bounds).
+    AlternatingResult r = alternate_handovers(make_sequence_problem(sc_, sequence), options_.iteration);
     result_.total_iterations += r.iterations;
     result_.evaluated.push_back({sequence, r.length, r.iterations, r.converged});
     if (!result_.found || r.length < result_.best.length) {
@@ -107,7 +111,7 @@ class Search {
         break;
       }
       const int last = node->sequence.back();
-      if (graph_.covers_goal(last)) evaluate(node->sequence, &node->handovers);
+      if (graph_.covers_goal(last)) evaluate(node->sequence);
       std::vector<char> used(sc_.stations.size(), 0);
       for (int b : node->sequence) used[static_cast<std::size_t>(b)] = 1;
       for (int next : graph_.neighbours(last)) {
@@ -135,7 +139,7 @@ class Search {
     count_expansion();
     path_.push_back(station);
     in_sequence_[static_cast<std::size_t>(station)] = 1;
-    if (graph_.covers_goal(station)) evaluate(path_, nullptr);
+    if (graph_.covers_goal(station)) evaluate(path_);
     for (int next : graph_.neighbours(station)) {
       if (!in_sequence_[static_cast<std::size_t>(next)]) depth_first(next);
     }
