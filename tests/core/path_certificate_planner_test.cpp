@@ -11,15 +11,9 @@
 namespace cellfly::core {
 namespace {
 
-// The planner constructs chord crossings on circles inflated by its own slack
-// (geometry/tolerance.hpp: R (1 + 1e-9) + 1e-9), so its points sit up to that slack outside
-// their disks, and a certificate at exactly the same tolerance rejects about half of them by a
-// rounding hair. Certify at twice the slack.
-constexpr geometry::CertificateTolerance kTwiceThePlannerSlack{2e-9, 2e-9, 1e-7};
-
 // The paper planner's answers on seeded random instances (uniform and hex layouts): every
 // handover region of the chosen sequence is non-empty, every handover point is in its lens and
-// every leg in its disk, exactly within the default tolerance.
+// every leg in its disk, decided exactly with the default tolerance (the planner's own slack).
 RC_GTEST_PROP(PlannerCertificates, PlannerPathsAreInsideTheirRegions, ()) {
   LayoutOptions options;
   options.layout = *rc::gen::element(Layout::Uniform, Layout::Hex);
@@ -33,7 +27,7 @@ RC_GTEST_PROP(PlannerCertificates, PlannerPathsAreInsideTheirRegions, ()) {
 
   const SequenceProblem problem = make_sequence_problem(scenario, plan.sequence);
   const geometry::PathCertificate c =
-      geometry::certify_path(problem.start, problem.goal, problem.disks, plan.waypoints, kTwiceThePlannerSlack);
+      geometry::certify_path(problem.start, problem.goal, problem.disks, plan.waypoints);
   RC_LOG() << scenario.name << "\n" << geometry::describe_failures(c);
   RC_ASSERT(c.endpoints);
   RC_ASSERT(c.handover_regions.pass);

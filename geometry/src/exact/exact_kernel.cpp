@@ -165,6 +165,23 @@ P<NT> internal_touch(const Disk& a, const Disk& b) {
 // k = m / (2 d2), m = d2 + ra^2 - rb^2, D = 4 ra^2 d2 - m^2 (> 0 when they cross). `left` is to
 // the left of the directed line ca -> cb.
 template <class NT>
+NT discriminant_of(const Disk& a, const Disk& b) {
+  const NT d2 = norm2(point<NT>(b.center) - point<NT>(a.center));
+  const NT ra2 = NT(a.radius) * NT(a.radius);
+  const NT m = d2 + ra2 - NT(b.radius) * NT(b.radius);
+  return NT(4) * ra2 * d2 - m * m;
+}
+inline Interval discriminant(const Disk& a, const Disk& b, const Interval&) {
+  return discriminant_of<Interval>(a, b);
+}
+// For CORE the discriminant enters as an exact rational leaf: built from differences, its
+// floating-point filter value could be slightly negative near tangency, and CORE then reports
+// a "possible negative sqrt" in a diagnostics file in the working directory.
+inline Real discriminant(const Disk& a, const Disk& b, const Real&) {
+  return Real(discriminant_of<CORE::BigRat>(a, b));
+}
+
+template <class NT>
 void crossing_points(const Disk& a, const Disk& b, P<NT>& left, P<NT>& right) {
   const P<NT> ca = point<NT>(a.center);
   const P<NT> delta = point<NT>(b.center) - ca;
@@ -172,7 +189,7 @@ void crossing_points(const Disk& a, const Disk& b, P<NT>& left, P<NT>& right) {
   const NT ra2 = NT(a.radius) * NT(a.radius);
   const NT m = d2 + ra2 - NT(b.radius) * NT(b.radius);
   const NT twice_d2 = NT(2) * d2;
-  const NT h = CGAL::sqrt(NT(4) * ra2 * d2 - m * m) / twice_d2;
+  const NT h = CGAL::sqrt(discriminant(a, b, NT{})) / twice_d2;
   const P<NT> foot = ca + (m / twice_d2) * delta;
   const P<NT> side = h * perp(delta);
   left = foot + side;
