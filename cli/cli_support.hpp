@@ -16,6 +16,8 @@ namespace cellfly::cli {
 /// exceeded, 1 an internal error.
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitLimit = 3;
+/// A long run stopped by Ctrl-C after saving what it had (128 + SIGINT, the shell's convention).
+inline constexpr int kExitInterrupted = 130;
 
 /// Bad command-line input (the scenario loader throws core::ScenarioError instead).
 class UsageError : public std::runtime_error {
@@ -30,6 +32,12 @@ std::filesystem::path scenarios_dir();
 void write_json(const std::string& target, const nlohmann::json& doc);
 /// Writes text to a file atomically.
 void write_text(const std::string& path, const std::string& text);
+
+/// Thrown after an interrupted run has saved its results: exit kExitInterrupted.
+class InterruptedError : public std::runtime_error {
+ public:
+  InterruptedError() : std::runtime_error("interrupted") {}
+};
 
 /// Method options shared by every command that plans.
 struct PlanOptionSet {

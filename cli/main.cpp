@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cellfly::cli::add_plan_command(app);
   cellfly::cli::add_demo_command(app);
+  cellfly::cli::add_tradeoff_command(app);
+  cellfly::cli::add_campaign_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "cellfly: error: " << e.what() << '\n';
     return cellfly::cli::kExitBadInput;
+  } catch (const cellfly::cli::InterruptedError&) {
+    return cellfly::cli::kExitInterrupted;
   } catch (const cellfly::core::LimitError& e) {
     std::cerr << "cellfly: error: " << e.what() << '\n';
     return cellfly::cli::kExitLimit;

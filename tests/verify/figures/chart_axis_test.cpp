@@ -74,9 +74,14 @@ TEST(LogTicks, LessThanADecadeUsesOneTwoFive) {
 }
 
 TEST(NiceRange, WidensToRoundValues) {
+  // Step 0.1 widens to [0.1, 0.9]; that span's step is 0.2, which widens to [0, 1] (stable).
   const auto a = nice_range(AxisScale::Linear, 0.13, 0.87);
-  EXPECT_NEAR(a.first, 0.1, 1e-15);
-  EXPECT_NEAR(a.second, 0.9, 1e-15);
+  EXPECT_NEAR(a.first, 0.0, 1e-15);
+  EXPECT_NEAR(a.second, 1.0, 1e-15);
+  // Step 20 widens [33.7, 181.9] to [20, 200]; step 50 then gives [0, 200].
+  const auto f = nice_range(AxisScale::Linear, 33.7, 181.9);
+  EXPECT_NEAR(f.first, 0.0, 1e-12);
+  EXPECT_NEAR(f.second, 200.0, 1e-12);
   const auto b = nice_range(AxisScale::Log, 3.0, 4000.0);
   EXPECT_DOUBLE_EQ(b.first, 1.0);
   EXPECT_DOUBLE_EQ(b.second, 10000.0);

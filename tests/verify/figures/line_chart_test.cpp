@@ -55,13 +55,17 @@ TEST(LineChart, DataToPixelsByHand) {
   EXPECT_EQ(xml.count.at("text"), 6 + 6 + 1 + 2 + 1);
 }
 
+// Ranges as in NiceRange.WidensToRoundValues; the ends are ticks of the axis.
 TEST(LineChart, DataRangeIsRounded) {
   LineChart chart(ChartOptions{});
   chart.add(series("", {0.13, 0.87}, {3.0, 47.0}, SeriesStyle::Markers));
-  EXPECT_NEAR(chart.x_axis().lo(), 0.1, 1e-12);
-  EXPECT_NEAR(chart.x_axis().hi(), 0.9, 1e-12);
+  EXPECT_NEAR(chart.x_axis().lo(), 0.0, 1e-12);
+  EXPECT_NEAR(chart.x_axis().hi(), 1.0, 1e-12);
   EXPECT_NEAR(chart.y_axis().lo(), 0.0, 1e-12);
   EXPECT_NEAR(chart.y_axis().hi(), 50.0, 1e-12);
+  EXPECT_EQ(chart.x_axis().ticks().front().value, 0.0);
+  EXPECT_NEAR(chart.x_axis().ticks().back().value, 1.0, 1e-12);
+  EXPECT_NEAR(chart.y_axis().ticks().back().value, 50.0, 1e-12);
   const auto xml = check_xml(chart.svg());
   EXPECT_EQ(xml.problem, "");
   EXPECT_EQ(xml.count.count("polyline"), 0u);

@@ -27,7 +27,9 @@ std::string general_label(double v) {
 std::string decade_label(int k) {
   if (k >= 0 && k <= 5) return fixed_label(std::pow(10.0, k), 0);
   if (k < 0 && k >= -4) return fixed_label(std::pow(10.0, k), -k);
-  return "1e" + std::to_string(k);
+  std::ostringstream os;
+  os << "1e" << k;
+  return os.str();
 }
 
 }  // namespace
@@ -104,8 +106,19 @@ std::pair<double, double> nice_range(AxisScale scale, double lo, double hi, int 
     lo -= pad;
     hi += pad;
   }
-  const double step = nice_step(hi - lo, intervals);
-  return {std::floor(lo / step + kSnap) * step, std::ceil(hi / step - kSnap) * step};
+  // Widen to the step's multiples, then again with the step of the widened span, so that the
+  // ends are ticks of the final axis (linear_ticks recomputes the step from the range).
+  double a = lo;
+  double b = hi;
+  for (int round = 0; round < 4; ++round) {
+    const double step = nice_step(b - a, intervals);
+    const double na = std::floor(lo / step + kSnap) * step;
+    const double nb = std::ceil(hi / step - kSnap) * step;
+    if (na == a && nb == b) break;
+    a = na;
+    b = nb;
+  }
+  return {a, b};
 }
 
 ChartAxis::ChartAxis(AxisScale scale, double lo, double hi, double px_from, double px_to)

@@ -183,7 +183,7 @@ std::string LineChart::svg() const {
     if (m.text.empty() || !xa.drawable(m.x) || !ya.drawable(m.y)) continue;
     const double px = xa.to_px(m.x);
     const bool left = px > 0.5 * (l + r);
-    os << "<text x=\"" << px + (left ? -9 : 9) << "\" y=\"" << ya.to_px(m.y) - 8 << "\" text-anchor=\""
+    os << "<text x=\"" << px + (left ? -9 : 9) << "\" y=\"" << ya.to_px(m.y) + (m.label_below ? 18 : -8) << "\" text-anchor=\""
        << (left ? "end" : "start") << "\" fill=\"" << m.colour << "\">" << xml_escape(m.text) << "</text>\n";
   }
 

@@ -26,6 +26,7 @@ struct ChartMark {
   double y = 0.0;
   std::string text;
   std::string colour = "#222";
+  bool label_below = false;  ///< the text under the point instead of above it
 };
 
 enum class LegendPosition { TopRight, TopLeft, BottomRight, BottomLeft, None };

@@ -1,0 +1,210 @@
+#include "cellfly/verify/campaign/campaign_config.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "cellfly/core/generators/rng.hpp"
+
+namespace cellfly::verify {
+
+using nlohmann::json;
+
+Shard parse_shard(std::string_view text) {
+  const auto slash = text.find('/');
+  auto number = [&](std::string_view s, std::size_t& out) {
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+    return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
+  };
+  Shard shard;
+  if (slash == std::string_view::npos || !number(text.substr(0, slash), shard.index) ||
+      !number(text.substr(slash + 1), shard.count) || shard.count == 0 || shard.index >= shard.count) {
+    throw std::invalid_argument("shard \"" + std::string(text) + "\" is not i/n with 0 <= i < n");
+  }
+  return shard;
+}
+
+std::string to_string(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
+
+CampaignInstance campaign_instance(const CampaignConfig& c, std::size_t k) {
+  if (k >= c.total_instances()) throw std::invalid_argument("campaign instance index out of range");
+  return {k, c.stations[k / c.instances], core::instance_seed(c.seed, k)};
+}
+
+core::Scenario make_instance_scenario(const CampaignConfig& c, const CampaignInstance& inst) {
+  core::LayoutOptions layout = c.layout;
+  layout.stations = inst.stations;
+  core::Scenario sc = core::generate_instance(layout, inst.seed);
+  sc.name = "campaign-" + std::to_string(inst.index) + "-" + sc.name;
+  return sc;
+}
+
+void validate(const CampaignConfig& c) {
+  if (c.instances == 0) throw std::invalid_argument("campaign: at least one instance per station count");
+  if (c.stations.empty()) throw std::invalid_argument("campaign: at least one station count");
+  for (std::size_t l : c.stations) {
+    if (l == 0) throw std::invalid_argument("campaign: station counts must be positive");
+  }
+  if (c.methods.empty()) throw std::invalid_argument("campaign: at least one method");
+  std::set<std::string> seen;
+  for (const std::string& m : c.methods) {
+    if (!seen.insert(m).second) throw std::invalid_argument("campaign: method \"" + m + "\" is listed twice");
+    if (m.empty() || m.find_first_of(",\"#\n\r") != std::string::npos) {
+      throw std::invalid_argument("campaign: bad method name \"" + m + "\"");
+    }
+  }
+  const core::LayoutOptions& g = c.layout;
+  auto positive = [](double v, const char* what) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("campaign: layout ") + what + " must be positive");
+  };
+  positive(g.radius, "radius");
+  positive(g.width, "width");
+  positive(g.height, "height");
+  positive(g.isd, "isd");
+  if (!(g.jitter >= 0.0)) throw std::invalid_argument("campaign: layout jitter must be non-negative");
+  if (!(g.hole_probability >= 0.0 && g.hole_probability < 1.0)) {
+    throw std::invalid_argument("campaign: layout hole_probability must be in [0, 1)");
+  }
+}
+
+json to_json(const CampaignConfig& c) {
+  const core::LayoutOptions& g = c.layout;
+  const core::MethodOptions& m = c.method_options;
+  return {
+      {"instances", c.instances},
+      {"stations", c.stations},
+      {"seed", c.seed},
+      {"methods", c.methods},
+      {"layout",
+       {{"type", std::string(core::to_string(g.layout))},
+        {"radius", g.radius},
+        {"width", g.width},
+        {"height", g.height},
+        {"isd", g.isd},
+        {"jitter", g.jitter},
+        {"hole_probability", g.hole_probability}}},
+      {"method_options",
+       {{"tolerance", m.tolerance},
+        {"max_iterations", m.max_iterations},
+        {"branch_and_bound", m.branch_and_bound},
+        {"max_sequences", m.max_sequences},
+        {"max_expansions", m.max_expansions},
+        {"quantisation", m.quantisation}}},
+  };
+}
+
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw std::invalid_argument(source_ + ": " + what); }
+
+  void only(const json& obj, const std::string& where, std::initializer_list<const char*> keys,
+            std::initializer_list<const char*> ignored = {}) const {
+    if (!obj.is_object()) fail(where + " must be an object");
+    for (const auto& [key, value] : obj.items()) {
+      const bool known = std::any_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }) ||
+                         std::any_of(ignored.begin(), ignored.end(), [&](const char* k) { return key == k; });
+      if (!known) fail("unknown key \"" + key + "\" in " + where);
+    }
+  }
+
+  template <class T>
+  void unsigned_number(const json& obj, const char* key, T& field) const {
+    if (!obj.contains(key)) return;
+    const json& v = obj[key];
+    if (!v.is_number_unsigned()) fail(std::string("\"") + key + "\" must be a non-negative integer");
+    field = v.get<T>();
+  }
+
+  void number(const json& obj, const char* key, double& field) const {
+    if (!obj.contains(key)) return;
+    if (!obj[key].is_number()) fail(std::string("\"") + key + "\" must be a number");
+    field = obj[key].get<double>();
+  }
+
+  void integer(const json& obj, const char* key, long& field) const {
+    if (!obj.contains(key)) return;
+    if (!obj[key].is_number_integer()) fail(std::string("\"") + key + "\" must be an integer");
+    field = obj[key].get<long>();
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+CampaignConfig campaign_config_from_json(const json& doc, const std::string& source) {
+  const Reader r(source);
+  r.only(doc, "the campaign", {"instances", "stations", "seed", "methods", "layout", "method_options"},
+         {"shard", "version", "merged_from"});
+  CampaignConfig c;
+  r.unsigned_number(doc, "instances", c.instances);
+  r.unsigned_number(doc, "seed", c.seed);
+  if (doc.contains("stations")) {
+    const json& s = doc["stations"];
+    if (!s.is_array() || s.empty()) r.fail("\"stations\" must be a non-empty array of positive integers");
+    c.stations.clear();
+    for (const json& v : s) {
+      if (!v.is_number_unsigned() || v.get<std::size_t>() == 0) r.fail("\"stations\" must hold positive integers");
+      c.stations.push_back(v.get<std::size_t>());
+    }
+  }
+  if (doc.contains("methods")) {
+    const json& m = doc["methods"];
+    if (!m.is_array() || m.empty()) r.fail("\"methods\" must be a non-empty array of names");
+    c.methods.clear();
+    for (const json& v : m) {
+      if (!v.is_string()) r.fail("\"methods\" must hold strings");
+      c.methods.push_back(v.get<std::string>());
+    }
+  }
+  if (doc.contains("layout")) {
+    const json& g = doc["layout"];
+    r.only(g, "\"layout\"", {"type", "radius", "width", "height", "isd", "jitter", "hole_probability"});
+    if (g.contains("type")) {
+      if (!g["type"].is_string()) r.fail("\"layout.type\" must be \"uniform\" or \"hex\"");
+      try {
+        c.layout.layout = core::parse_layout(g["type"].get<std::string>());
+      } catch (const std::invalid_argument& e) {
+        r.fail(e.what());
+      }
+    }
+    r.number(g, "radius", c.layout.radius);
+    r.number(g, "width", c.layout.width);
+    r.number(g, "height", c.layout.height);
+    r.number(g, "isd", c.layout.isd);
+    r.number(g, "jitter", c.layout.jitter);
+    r.number(g, "hole_probability", c.layout.hole_probability);
+  }
+  if (doc.contains("method_options")) {
+    const json& m = doc["method_options"];
+    r.only(m, "\"method_options\"",
+           {"tolerance", "max_iterations", "branch_and_bound", "max_sequences", "max_expansions", "quantisation"});
+    core::MethodOptions& o = c.method_options;
+    r.number(m, "tolerance", o.tolerance);
+    r.integer(m, "max_iterations", o.max_iterations);
+    if (m.contains("branch_and_bound")) {
+      if (!m["branch_and_bound"].is_boolean()) r.fail("\"branch_and_bound\" must be true or false");
+      o.branch_and_bound = m["branch_and_bound"].get<bool>();
+    }
+    r.unsigned_number(m, "max_sequences", o.max_sequences);
+    r.unsigned_number(m, "max_expansions", o.max_expansions);
+    long q = o.quantisation;
+    r.integer(m, "quantisation", q);
+    o.quantisation = static_cast<int>(q);
+  }
+  try {
+    validate(c);
+  } catch (const std::invalid_argument& e) {
+    r.fail(e.what());
+  }
+  return c;
+}
+
+}  // namespace cellfly::verify
