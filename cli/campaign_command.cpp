@@ -19,27 +19,38 @@ namespace {
 namespace fs = std::filesystem;
 
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
 
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+extern "C" void on_interrupt(int signal) {
+  g_signal.store(signal);
+  g_interrupted.store(true);
+}
 
-/// Ctrl-C once: finish the pairs running, keep every row, exit 130. Twice: the default action
-/// (the rows already written are kept; an unfinished last line is dropped on --resume).
+/// Ctrl-C (SIGINT) or SIGTERM (kill, scancel, a batch system's time limit) once: finish the
+/// pairs running, keep every row, exit 128 + signal. Twice: the default action (the rows
+/// already written are kept; an unfinished last line is dropped on --resume).
 class InterruptGuard {
  public:
   InterruptGuard() {
     g_interrupted.store(false);
+    g_signal.store(0);
     struct sigaction sa {};
     sa.sa_handler = on_interrupt;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, &previous_);
+    sigaction(SIGINT, &sa, &previous_int_);
+    sigaction(SIGTERM, &sa, &previous_term_);
   }
-  ~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
  private:
-  struct sigaction previous_ {};
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
 };
 
 struct CampaignArgs {
@@ -177,7 +188,7 @@ void run_campaign_command(const CampaignArgs& a) {
             << "\nwrote " << (out / "results.csv").string() << " and " << (out / "summary.json").string() << '\n';
   if (outcome.interrupted) {
     std::cerr << "interrupted: every completed row is kept; continue with the same command and --resume\n";
-    throw InterruptedError();
+    throw InterruptedError(128 + g_signal.load());
   }
 }
 

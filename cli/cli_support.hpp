@@ -16,8 +16,6 @@ namespace cellfly::cli {
 /// exceeded, 1 an internal error.
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitLimit = 3;
-/// A long run stopped by Ctrl-C after saving what it had (128 + SIGINT, the shell's convention).
-inline constexpr int kExitInterrupted = 130;
 
 /// Bad command-line input (the scenario loader throws core::ScenarioError instead).
 class UsageError : public std::runtime_error {
@@ -33,10 +31,15 @@ void write_json(const std::string& target, const nlohmann::json& doc);
 /// Writes text to a file atomically.
 void write_text(const std::string& path, const std::string& text);
 
-/// Thrown after an interrupted run has saved its results: exit kExitInterrupted.
+/// Thrown after a run stopped by a signal has saved its results: exit 128 + the signal (the
+/// shell's convention: 130 for Ctrl-C, 143 for SIGTERM).
 class InterruptedError : public std::runtime_error {
  public:
-  InterruptedError() : std::runtime_error("interrupted") {}
+  explicit InterruptedError(int exit_code) : std::runtime_error("interrupted"), exit_code_(exit_code) {}
+  [[nodiscard]] int exit_code() const { return exit_code_; }
+
+ private:
+  int exit_code_;
 };
 
 /// Method options shared by every command that plans.

@@ -34,8 +34,8 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "cellfly: error: " << e.what() << '\n';
     return cellfly::cli::kExitBadInput;
-  } catch (const cellfly::cli::InterruptedError&) {
-    return cellfly::cli::kExitInterrupted;
+  } catch (const cellfly::cli::InterruptedError& e) {
+    return e.exit_code();
   } catch (const cellfly::core::LimitError& e) {
     std::cerr << "cellfly: error: " << e.what() << '\n';
     return cellfly::cli::kExitLimit;
