@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -20,12 +21,18 @@ struct DemoArgs {
 void run_demo(const DemoArgs& a) {
   const std::filesystem::path file = a.scenario.empty() ? scenarios_dir() / "default.json" : std::filesystem::path(a.scenario);
   const core::Scenario sc = core::load_scenario(file);
-  auto planner = core::make_planner("paper");
-  const core::PlanResult result = planner->plan(sc);
-  std::cout << "cellfly demo: " << file.string() << "\n" << plan_summary(result, sc);
+  const core::PlanResult paper = core::make_planner("paper")->plan(sc);
+  // The seed's Fig. 7-8 comparison: Method I commits to one sequence by centre distances.
+  const core::PlanResult method1 = core::make_planner("method1")->plan(sc);
+  std::cout << "cellfly demo: " << file.string() << "\n" << plan_summary(paper, sc);
+  if (paper.feasible() && method1.feasible()) {
+    std::cout << "for comparison, method1 (centre-distance sequence): " << std::fixed << std::setprecision(1)
+              << method1.length << " m, " << 100.0 * (method1.length / paper.length - 1.0) << " % longer\n";
+  }
   const std::filesystem::path out(a.out);
-  write_json((out / "plan.json").string(), core::plan_to_json(result, sc));
-  write_text((out / "plan.svg").string(), core::plan_svg(sc, {{&result, "", ""}}, sc.name));
+  write_json((out / "plan.json").string(), core::plan_to_json(paper, sc));
+  write_text((out / "plan.svg").string(),
+             core::plan_svg(sc, {{&paper, "", ""}, {&method1, "", "#7f7f7f"}}, sc.name));
   std::cout << "wrote " << (out / "plan.json").string() << " and " << (out / "plan.svg").string() << '\n';
 }
 

@@ -13,8 +13,8 @@ std::vector<MethodInfo> method_list() {
   return {
       {"paper", "the seed's Algorithm 1: sequence search with branch and bound, alternating handover iteration"},
       {"visibility", "reference exact optimum: visibility graph on the corners of the coverage union, A*"},
-      {"method1", "baseline Method I of [36]: centre-distance Dijkstra picks one sequence, handovers optimised exactly"},
-      {"method2", "baseline Method II of [36]: Q points per lens, joined when a disk contains both, Dijkstra"},
+      {"method1", "baseline Method I of Zhang, Zeng and Zhang (2019): centre-distance Dijkstra picks one sequence, handovers optimised exactly"},
+      {"method2", "baseline Method II of Zhang, Zeng and Zhang (2019): Q points per lens, joined when a disk contains both, Dijkstra"},
   };
 }
 
