@@ -7,6 +7,7 @@ namespace cellfly::cli {
 // Each subcommand registers its options and its callback on the app.
 void add_plan_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
+void add_verify_command(CLI::App& app);
 void add_tradeoff_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
 

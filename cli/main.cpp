@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cellfly::cli::add_plan_command(app);
   cellfly::cli::add_demo_command(app);
+  cellfly::cli::add_verify_command(app);
   cellfly::cli::add_tradeoff_command(app);
   cellfly::cli::add_campaign_command(app);
   try {

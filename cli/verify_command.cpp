@@ -1,0 +1,53 @@
+#include <iostream>
+#include <memory>
+
+#include "cellfly/core/io/plan_svg.hpp"
+#include "cellfly/core/scenario_json.hpp"
+#include "cellfly/verify/report_json.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace cellfly::cli {
+
+namespace {
+
+struct VerifyArgs {
+  std::string scenario;
+  std::string json;
+  std::string svg;
+  std::size_t sequences = 0;
+  PlanOptionSet plan;
+};
+
+void run_verify(const VerifyArgs& a) {
+  const core::Scenario sc = core::load_scenario(a.scenario);
+  const core::MethodOptions o = a.plan.resolved();
+  core::paper::SequenceSearchOptions search;
+  search.branch_and_bound = o.branch_and_bound;
+  search.max_sequences = o.max_sequences;
+  search.iteration = {o.tolerance, o.max_iterations};
+  verify::VerifyOptions options;
+  options.max_sequences = a.sequences;
+  const verify::VerificationReport report = verify::verify_scenario(sc, search, options);
+  std::ostream& human = a.json == "-" ? std::cerr : std::cout;
+  human << verify::report_table(report, sc);
+  if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&report.plan, "", ""}}, sc.name));
+  if (!a.json.empty()) write_json(a.json, verify::report_to_json(report, sc));
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app) {
+  auto args = std::make_shared<VerifyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "plan with the paper method, then check each candidate sequence against exact solvers, "
+                "dual bounds and exact certificates");
+  cmd->add_option("scenario", args->scenario, "scenario JSON file")->required();
+  cmd->add_option("--json", args->json, "write the report as JSON to FILE, or - for stdout");
+  cmd->add_option("--svg", args->svg, "draw the scenario and the planner's trajectory to FILE");
+  cmd->add_option("--sequences", args->sequences, "verify the best K evaluated sequences (default: all)");
+  args->plan.add_to(*cmd);
+  cmd->callback([args] { run_verify(*args); });
+}
+
+}  // namespace cellfly::cli
