@@ -4,6 +4,7 @@
 
 #include "cellfly/core/baselines/method1_planner.hpp"
 #include "cellfly/core/baselines/method2_planner.hpp"
+#include "cellfly/core/global/global_planner.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
 #include "cellfly/core/visibility/visibility_planner.hpp"
 
@@ -15,6 +16,7 @@ std::vector<MethodInfo> method_list() {
       {"visibility", "reference exact optimum: visibility graph on the corners of the coverage union, A*"},
       {"method1", "baseline Method I of Zhang, Zeng and Zhang (2019): centre-distance Dijkstra picks one sequence, handovers optimised exactly"},
       {"method2", "baseline Method II of Zhang, Zeng and Zhang (2019): Q points per lens, joined when a disk contains both, Dijkstra"},
+      {"global", "exact shortest path in the coverage: power-cell decomposition and any-angle interval search"},
   };
 }
 
@@ -34,6 +36,7 @@ std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions
     m.quantisation = o.quantisation;
     return std::make_unique<baselines::Method2Planner>(m);
   }
+  if (name == "global") return std::make_unique<global::GlobalPlanner>();
   std::string known;
   for (const MethodInfo& m : method_list()) known += (known.empty() ? "" : ", ") + m.name;
   throw std::invalid_argument("unknown method \"" + std::string(name) + "\" (known: " + known + ")");
