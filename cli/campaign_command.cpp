@@ -93,13 +93,9 @@ verify::CampaignConfig read_config_file(const std::string& path) {
   return verify::campaign_config_from_json(doc, path);
 }
 
-std::string number(double v, int precision, bool scientific = false) {
+std::string scientific(double v) {
   std::ostringstream os;
-  if (scientific) {
-    os << std::scientific << std::setprecision(precision) << v;
-  } else {
-    os << std::fixed << std::setprecision(precision) << v;
-  }
+  os << std::scientific << std::setprecision(2) << v;
   return os.str();
 }
 
@@ -115,7 +111,10 @@ void print_summary(const fs::path& out) {
     auto cell = [&](const char* key, const char* stat, bool seconds) {
       const nlohmann::ordered_json& d = m[key];
       if (d.is_null()) return std::string("-");
-      return seconds ? number(d[stat].get<double>() * 1e3, 2) + " ms" : number(d[stat].get<double>(), 2, true);
+      if (!seconds) return scientific(d[stat].get<double>());
+      std::ostringstream os;
+      os << std::setprecision(3) << d[stat].get<double>() * 1e3 << " ms";
+      return os.str();
     };
     std::cout << std::left << std::setw(12) << name << std::right << std::setw(7) << m["rows"].get<long>()
               << std::setw(9) << m["feasible"].get<long>() << std::setw(8) << m["failed"].get<long>() << std::setw(12)
@@ -154,7 +153,7 @@ void run_campaign_command(const CampaignArgs& a) {
 
   const unsigned threads = a.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : a.threads;
   std::cerr << "campaign: " << config.total_instances() << " instances (" << config.instances << " per L) x "
-            << config.methods.size() << " methods, seed " << config.seed << ", shard " << verify::to_string(shard)
+            << config.methods.size() << (config.methods.size() == 1 ? " method" : " methods") << ", seed " << config.seed << ", shard " << verify::to_string(shard)
             << ", " << threads << (threads == 1 ? " thread" : " threads") << " -> " << out.string() << '\n';
 
   const bool terminal = !a.no_progress && ::isatty(STDERR_FILENO) == 1;
@@ -220,7 +219,9 @@ void add_campaign_command(CLI::App& app) {
                        ->check(CLI::IsMember({"uniform", "hex"}));
   args->o_radius = cmd->add_option("--radius", args->radius, "coverage radius, m (default 500)")->check(CLI::PositiveNumber);
   args->o_seed = cmd->add_option("--seed", args->seed, "campaign seed (default 1)");
-  args->o_methods = cmd->add_option("--methods", args->methods, "methods to run, comma separated (default paper)")
+  std::string known;
+  for (const std::string& n : verify::MethodRunners::standard({}).names()) known += (known.empty() ? "" : ", ") + n;
+  args->o_methods = cmd->add_option("--methods", args->methods, "methods to run, comma separated (default paper; known: " + known + ")")
                         ->delimiter(',');
   cmd->add_option("--threads", args->threads, "worker threads; 0: one per core")->capture_default_str();
   args->o_shard = cmd->add_option("--shard", args->shard, "run the slice i/n: instances with index % n == i");

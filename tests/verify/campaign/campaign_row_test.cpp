@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 #include "cellfly/verify/campaign/campaign_row.hpp"
 

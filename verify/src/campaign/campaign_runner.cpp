@@ -197,6 +197,8 @@ CampaignOutcome run_campaign(const CampaignConfig& c, const fs::path& out, const
         if (seen.insert({r.instance, r.method}).second) rows.push_back(std::move(r));
       }
     }
+  } else if (o.resume && fs::exists(results)) {
+    throw std::invalid_argument(out.string() + " has results.csv but no campaign.json: it cannot be resumed");
   } else if (stored || fs::exists(results)) {
     throw std::invalid_argument(out.string() +
                                 " already holds a campaign: pass --resume to continue it, or choose another --out");
