@@ -45,6 +45,28 @@ std::optional<Interval> segment_disk_interval(const Vec2& p, const Vec2& q, cons
   return out;
 }
 
+std::optional<Interval> segment_disk_interval_strict(const Vec2& p, const Vec2& q, const Disk& d) {
+  const Vec2 f = q - p;
+  const Vec2 m = p - d.center;
+  const double a = f.squaredNorm();
+  const double c = m.squaredNorm() - d.radius * d.radius;
+  if (a <= 1e-300) {
+    if (c <= 0.0) return Interval{0.0, 1.0};
+    return std::nullopt;
+  }
+  const double b = m.dot(f);
+  const double disc = b * b - a * c;
+  if (disc < 0.0) return std::nullopt;
+  const double root = std::sqrt(disc);
+  const double k = b >= 0.0 ? -b - root : -b + root;
+  double s1 = k / a;
+  double s2 = k != 0.0 ? c / k : 0.0;
+  if (s1 > s2) std::swap(s1, s2);
+  const Interval out{std::max(0.0, s1), std::min(1.0, s2)};
+  if (out.empty()) return std::nullopt;
+  return out;
+}
+
 double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q) {
   const Vec2 f = q - p;
   const double a = f.squaredNorm();
