@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "cellfly/core/path_result.hpp"
+#include "cellfly/verify/verifier.hpp"
+
 namespace cellfly::verify {
 
 MethodRunners MethodRunners::standard(const core::MethodOptions& options) {
@@ -11,9 +14,27 @@ MethodRunners MethodRunners::standard(const core::MethodOptions& options) {
       return MethodRun{core::make_planner(name, options)->plan(sc), std::nullopt};
     });
   }
-  // The verify layer's methods plug in here, e.g. the exact per-sequence optimum:
-  //   runners.add("nlp", [options](const core::Scenario& sc) { ... return MethodRun{result, gap}; });
-  // A runner that certifies its answer returns the certified relative gap in MethodRun.
+  // "nlp": the exact optimum of the sequence the paper method chose; its certified gap is the
+  // paper method's proved relative gap on that sequence (planner length - dual bound).
+  runners.add("nlp", [options](const core::Scenario& sc) {
+    core::paper::SequenceSearchOptions search;
+    search.branch_and_bound = options.branch_and_bound;
+    search.max_sequences = options.max_sequences;
+    search.max_expansions = options.max_expansions;
+    search.iteration = {options.tolerance, options.max_iterations};
+    VerifyOptions verify_options;
+    verify_options.max_sequences = 1;
+    const VerificationReport report = verify_scenario(sc, search, verify_options);
+    core::PlanResult result = report.plan;
+    result.method = "nlp";
+    if (!result.feasible() || report.sequences.empty()) return MethodRun{result, std::nullopt};
+    const SequenceVerification& v = report.sequences.front();
+    if (!v.solutions.empty() && v.solutions.front().points.size() == v.sequence.size() + 1) {
+      core::fill_path(result, sc, v.sequence, v.solutions.front().points);
+    }
+    result.stats.wall_time_s = report.wall_time_s;
+    return MethodRun{result, v.relative_gap};
+  });
   return runners;
 }
 
