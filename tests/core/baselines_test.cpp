@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <numbers>
 
 #include "cellfly/core/baselines/method1_planner.hpp"
 #include "cellfly/core/baselines/method2_planner.hpp"
@@ -145,6 +147,54 @@ TEST(Method2, LimitsAndBadOptions) {
     Method2Planner({.quantisation = 1 << 30}).plan(sc);
   } catch (const LimitError& e) {
     EXPECT_NE(std::string(e.what()).find("lower --q"), std::string::npos) << e.what();
+  }
+}
+
+struct HandLayout {
+  const char* name;
+  Scenario scenario;
+  double optimum;  // by hand (derivations in visibility_planner_test.cpp)
+};
+
+std::vector<HandLayout> hand_layouts() {
+  std::vector<HandLayout> out;
+  std::vector<Vec2> ring;
+  for (int k = 0; k < 8; ++k) ring.emplace_back(2.0 * std::cos(k * std::numbers::pi / 4.0), 2.0 * std::sin(k * std::numbers::pi / 4.0));
+  const double s8 = std::sin(std::numbers::pi / 8.0);
+  const double rho = 2.0 * std::cos(std::numbers::pi / 8.0) - std::sqrt(1.0 - 4.0 * s8 * s8);
+  const Vec2 v2(rho * std::cos(5.0 * std::numbers::pi / 8.0), rho * std::sin(5.0 * std::numbers::pi / 8.0));
+  out.push_back({"hole", make_scenario(ring, 1.0, {-2.0, 0.0}, {2.0, 0.0}),
+                 2.0 * (v2 - Vec2(-2.0, 0.0)).norm() + 2.0 * std::abs(v2.x())});
+  out.push_back({"corridor", make_scenario({{0.0, 0.0}, {1.6, 0.0}, {1.6, 1.6}}, 1.0, {-0.9, 0.0}, {1.6, 2.5}),
+                 2.0 * std::sqrt(3.25) + std::sqrt(0.08)});
+  out.push_back({"nested", with_radii({{0.0, 0.0}, {1.0, 0.0}, {3.2, 0.0}}, {2.0, 0.5, 1.5}, {-1.0, 0.0}, {4.0, 0.0}), 5.0});
+  const Vec2 c(0.87, -std::sqrt(1.0 - 0.87 * 0.87));
+  out.push_back({"unequal-corner", with_radii({{0.0, 0.0}, {0.3, 0.0}, {1.5, 0.0}}, {1.0, 0.3, 0.8}, {0.0, -0.9}, {1.5, -0.7}),
+                 (c - Vec2(0.0, -0.9)).norm() + (Vec2(1.5, -0.7) - c).norm()});
+  out.push_back({"tangent", make_scenario({{0.0, 0.0}, {2.0, 0.0}}, 1.0, {-0.5, 0.3}, {2.5, -0.3}), 2.0 * std::sqrt(2.34)});
+  out.push_back({"on-boundary", make_scenario({{0.0, 0.0}, {1.5, 0.0}}, 1.0, {-1.0, 0.0}, {2.5, 0.0}), 3.5});
+  out.push_back({"start-is-goal", make_scenario({{0.0, 0.0}, {1.5, 0.0}}, 1.0, {1.2, 0.1}, {1.2, 0.1}), 0.0});
+  return out;
+}
+
+// Every method on every hand layout: a path in association form, never shorter than the
+// optimum; the exact methods and the paper's search at the optimum, Method II close at large Q.
+TEST(HandLayouts, EveryMethod) {
+  for (const HandLayout& h : hand_layouts()) {
+    std::vector<std::pair<std::string, std::unique_ptr<Planner>>> planners;
+    planners.emplace_back("visibility", std::make_unique<visibility::VisibilityPlanner>());
+    planners.emplace_back("paper", std::make_unique<paper::PaperPlanner>());
+    planners.emplace_back("method1", std::make_unique<Method1Planner>());
+    planners.emplace_back("method2 Q=8", std::make_unique<Method2Planner>(Method2Options{.quantisation = 8}));
+    planners.emplace_back("method2 Q=257", std::make_unique<Method2Planner>(Method2Options{.quantisation = 257}));
+    for (auto& [label, planner] : planners) {
+      const PlanResult r = planner->plan(h.scenario);
+      ASSERT_TRUE(r.feasible()) << h.name << " " << label;
+      EXPECT_EQ(r.waypoints.size(), r.sequence.size() + 1) << h.name << " " << label;
+      EXPECT_GE(r.length, h.optimum - 1e-9) << h.name << " " << label;
+      if (label == "visibility" || label == "paper") EXPECT_NEAR(r.length, h.optimum, 1e-9 * (1.0 + h.optimum)) << h.name << " " << label;
+      if (label == "method2 Q=257") EXPECT_LE(r.length, h.optimum * (1.0 + 1e-4) + 1e-12) << h.name;
+    }
   }
 }
 
