@@ -192,8 +192,12 @@ TEST(HandLayouts, EveryMethod) {
       ASSERT_TRUE(r.feasible()) << h.name << " " << label;
       EXPECT_EQ(r.waypoints.size(), r.sequence.size() + 1) << h.name << " " << label;
       EXPECT_GE(r.length, h.optimum - 1e-9) << h.name << " " << label;
-      if (label == "visibility" || label == "paper") EXPECT_NEAR(r.length, h.optimum, 1e-9 * (1.0 + h.optimum)) << h.name << " " << label;
-      if (label == "method2 Q=257") EXPECT_LE(r.length, h.optimum * (1.0 + 1e-4) + 1e-12) << h.name;
+      if (label == "visibility" || label == "paper") {
+        EXPECT_NEAR(r.length, h.optimum, 1e-9 * (1.0 + h.optimum)) << h.name << " " << label;
+      }
+      if (label == "method2 Q=257") {
+        EXPECT_LE(r.length, h.optimum * (1.0 + 1e-4) + 1e-12) << h.name;
+      }
     }
   }
 }

@@ -177,7 +177,9 @@ TEST(VisibilityPlanner, SearchVariantsAgree) {
       VisibilityPlanner other({.goal_heuristic = variant != 0, .tangent_pruning = variant == 0});
       const PlanResult r = other.plan(sc);
       ASSERT_EQ(r.status, reference.status) << sc.name;
-      if (r.feasible()) EXPECT_NEAR(r.length, reference.length, 1e-9 * reference.length) << sc.name;
+      if (r.feasible()) {
+        EXPECT_NEAR(r.length, reference.length, 1e-9 * reference.length) << sc.name;
+      }
     }
     feasible += reference.feasible() ? 1 : 0;
   }
