@@ -31,6 +31,17 @@ void write_json(const std::string& target, const nlohmann::json& doc);
 /// Writes text to a file atomically.
 void write_text(const std::string& path, const std::string& text);
 
+/// Thrown after a run stopped by a signal has saved its results: exit 128 + the signal (the
+/// shell's convention: 130 for Ctrl-C, 143 for SIGTERM).
+class InterruptedError : public std::runtime_error {
+ public:
+  explicit InterruptedError(int exit_code) : std::runtime_error("interrupted"), exit_code_(exit_code) {}
+  [[nodiscard]] int exit_code() const { return exit_code_; }
+
+ private:
+  int exit_code_;
+};
+
 /// Method options shared by every command that plans.
 struct PlanOptionSet {
   std::string method = "paper";
