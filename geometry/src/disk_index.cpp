@@ -13,8 +13,10 @@ namespace cellfly::geometry {
 
 namespace {
 
-// Parameter tolerance when joining the intervals of consecutive disks along a segment. The
-// intervals already carry the metric tolerance of the disks, so this only absorbs rounding.
+// Parameter tolerance when joining the intervals of consecutive disks along a segment, at
+// least rounding. The intervals are those of the true circles, so two disks that overlap
+// only within tolerance (nearly tangent) leave a gap of up to their two slacks, which must
+// not split the union (disks_overlap counts them as touching).
 constexpr double kParamTol = 1e-12;
 
 // Marks of the disks already seen by the current query, one array per thread so that the
@@ -61,6 +63,7 @@ DiskIndex::DiskIndex(std::vector<Disk> disks) : disks_(std::move(disks)) {
   Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
   Vec2 hi = -lo;
   for (const Disk& d : disks_) {
+    max_radius_ = std::max(max_radius_, d.radius);
     const double reach = d.radius + slack(d.radius);
     lo = lo.cwiseMin(d.center - Vec2(reach, reach));
     hi = hi.cwiseMax(d.center + Vec2(reach, reach));
@@ -213,21 +216,22 @@ bool DiskIndex::covers_segment(const Vec2& p, const Vec2& q) const {
       pending;
   double reach = 0.0;
   bool covered = false;
+  const double tol = std::max(kParamTol, 2.0 * slack(max_radius_) / (q - p).norm());
   walk_cells(p, q, [&](std::span<const int> cell_list, double s_exit) {
     for (int i : cell_list) {
       if (!seen.first_visit(i)) continue;
       if (const auto in = segment_disk_interval(p, q, disks_[static_cast<std::size_t>(i)])) pending.push(*in);
     }
-    while (!pending.empty() && pending.top().lo <= reach + kParamTol) {
+    while (!pending.empty() && pending.top().lo <= reach + tol) {
       reach = std::max(reach, pending.top().hi);
       pending.pop();
     }
-    if (reach >= 1.0 - kParamTol) {
+    if (reach >= 1.0 - tol) {
       covered = true;
       return false;
     }
     // Every disk containing a point of pq before s_exit has been seen by now.
-    return reach >= s_exit - kParamTol;
+    return reach >= s_exit - tol;
   });
   return covered;
 }

@@ -252,7 +252,7 @@ BENCHMARK_CAPTURE(BM_Visibility, paper_size, paper_size)->Arg(10)->Arg(20)->Arg(
 BENCHMARK(BM_Method1)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Method2)->Args({10, 8})->Args({20, 8})->Args({30, 8})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Method2)->Args({20, 2})->Args({20, 4})->Args({20, 16})->Args({20, 32})->Args({20, 64})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Paper)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Paper)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

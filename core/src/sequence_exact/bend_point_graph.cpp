@@ -20,10 +20,7 @@ struct Node {
 class Graph {
  public:
   explicit Graph(const SequenceProblem& p) : p_(p), n_(p.disks.size()) {
-    for (std::size_t k = 1; k < n_; ++k) {
-      lenses_.push_back({p.disks[k - 1], p.disks[k]});
-      exact_lenses_.push_back({shrunk(p.disks[k - 1]), shrunk(p.disks[k])});
-    }
+    for (std::size_t k = 1; k < n_; ++k) lenses_.push_back({p.disks[k - 1], p.disks[k]});
     std::vector<Vec2> candidates{p.start, p.goal};
     for (std::size_t i = 0; i < n_; ++i) {
       for (std::size_t j = i + 1; j < n_; ++j) {
@@ -44,45 +41,10 @@ class Graph {
 
   // Parameters at which pq meets lenses from+1..to-1 in order (greedy earliest), or nothing.
   [[nodiscard]] std::optional<std::vector<double>> pass(const Vec2& p, const Vec2& q, std::size_t from, std::size_t to) const {
-    return pass(lenses_, p, q, from, to);
-  }
-
-  // Where to put u_{from+1}..u_{to-1} on pq: greedily, each at the previous point when that is
-  // in its lens (zero-length legs stay exactly zero), else where pq enters the lens. An entry
-  // is taken on the disks without their tolerance when the order allows it (up to the latest
-  // parameter that keeps the later lenses reachable), so that the point is inside the disks
-  // and not merely within tolerance of them.
-  [[nodiscard]] std::vector<double> placement(const Vec2& p, const Vec2& q, std::size_t from, std::size_t to) const {
-    const std::size_t count = to - from - 1;
-    std::vector<double> latest(count, 1.0);
-    double bound = 1.0;
-    for (std::size_t i = count; i-- > 0;) {
-      bound = std::min(bound, lenses_[from + i].clip(p, q)->hi);
-      latest[i] = bound;
-    }
-    std::vector<double> at(count);
-    double s = 0.0;
-    for (std::size_t i = 0; i < count; ++i) {
-      const double entry = lenses_[from + i].clip(p, q)->lo;
-      if (entry > s) {
-        s = entry;
-        if (const auto strict = exact_lenses_[from + i].clip(p, q); strict && strict->lo <= latest[i]) {
-          s = std::max(s, strict->lo);
-        }
-      }
-      at[i] = std::min(s, 1.0);
-    }
-    return at;
-  }
-
-  static Disk shrunk(const Disk& d) { return {d.center, std::max(0.0, d.radius - geometry::slack(d.radius))}; }
-
-  static std::optional<std::vector<double>> pass(const std::vector<Lens>& lenses, const Vec2& p, const Vec2& q,
-                                                 std::size_t from, std::size_t to) {
     std::vector<double> at;
     double s = 0.0;
     for (std::size_t k = from + 1; k < to; ++k) {
-      const auto in = lenses[k - 1].clip(p, q);
+      const auto in = lenses_[k - 1].clip(p, q);
       if (!in) return std::nullopt;
       s = std::max(s, in->lo);
       if (s > in->hi + 1e-12) return std::nullopt;
@@ -124,7 +86,9 @@ class Graph {
       out.points[node.lens] = node.point;
       if (c + 1 == chain.size()) break;
       const Node& next = nodes_[chain[c + 1]];
-      const std::vector<double> at = placement(node.point, next.point, node.lens, next.lens);
+      // Greedy earliest: a point stays where the previous one is when that is in its lens (zero-
+      // length legs stay exactly zero), else where pq enters the lens on the true circles.
+      const std::vector<double> at = *pass(node.point, next.point, node.lens, next.lens);
       for (std::size_t k = node.lens + 1; k < next.lens; ++k) {
         out.points[k] = node.point + at[k - node.lens - 1] * (next.point - node.point);
       }
@@ -138,7 +102,6 @@ class Graph {
   const SequenceProblem& p_;
   std::size_t n_;
   std::vector<Lens> lenses_;
-  std::vector<Lens> exact_lenses_;
   std::vector<Node> nodes_;
 };
 

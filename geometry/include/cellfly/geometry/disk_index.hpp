@@ -31,8 +31,9 @@ class DiskIndex {
   [[nodiscard]] bool strictly_inside_other(const Vec2& p, int skip_a, int skip_b) const;
 
   /// Whether the closed segment pq lies in the union: the parameter intervals of the disks
-  /// along it (segment_disk_interval) cover [0, 1]. Walks the grid cells along pq and stops
-  /// at the first uncovered point.
+  /// along it (segment_disk_interval) cover [0, 1], gaps up to twice the largest disk's
+  /// slack allowed (disks that overlap within tolerance join). Walks the grid cells along pq
+  /// and stops at the first uncovered point.
   [[nodiscard]] bool covers_segment(const Vec2& p, const Vec2& q) const;
 
   /// The disks whose closed interior meets the segment pq, in no particular order.
@@ -54,6 +55,7 @@ class DiskIndex {
   std::vector<Disk> disks_;
   Vec2 origin_{0.0, 0.0};
   double cell_size_ = 1.0;
+  double max_radius_ = 0.0;
   long nx_ = 0;
   long ny_ = 0;
   std::vector<std::size_t> cell_start_;  // CSR layout: disks of cell c are cell_disks_[start[c]..start[c+1])
