@@ -129,6 +129,14 @@ TEST(VisibilityPlanner, TangentDisksPassThroughTheTouchingPoint) {
   expect_point(r.handovers[0].point, 1.0, 0.0, 1e-8);
 }
 
+// 1e-10 apart: tangent within tolerance, connected as in the association graph.
+TEST(VisibilityPlanner, NearlyTangentDisksConnect) {
+  VisibilityPlanner planner;
+  const PlanResult r = planner.plan(make_scenario({{0.0, 0.0}, {2.0 + 1e-10, 0.0}}, 1.0, {-0.5, 0.3}, {2.5, -0.3}));
+  ASSERT_TRUE(r.feasible());
+  EXPECT_NEAR(r.length, 2.0 * std::sqrt(2.34), 1e-8);
+}
+
 TEST(VisibilityPlanner, StartAndGoalOnBoundaries) {
   VisibilityPlanner planner;
   // On the outer circles, straight across.

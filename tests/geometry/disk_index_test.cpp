@@ -52,6 +52,13 @@ TEST(DiskIndex, SegmentCoverageByHand) {
   EXPECT_FALSE(DiskIndex({}).covers_segment({0.0, 0.0}, {0.0, 0.0}));
 }
 
+// Disks 1e-10 apart overlap within tolerance (disks_overlap) and so join along a segment,
+// as in the association graph; a gap of 1e-3 does not.
+TEST(DiskIndex, NearlyTangentDisksJoin) {
+  EXPECT_TRUE(DiskIndex({{{0.0, 0.0}, 1.0}, {{2.0 + 1e-10, 0.0}, 1.0}}).covers_segment({-0.5, 0.0}, {2.5, 0.0}));
+  EXPECT_FALSE(DiskIndex({{{0.0, 0.0}, 1.0}, {{2.001, 0.0}, 1.0}}).covers_segment({-0.5, 0.0}, {2.5, 0.0}));
+}
+
 TEST(DiskIndex, SegmentCoverageMatchesBruteForce) {
   std::mt19937_64 rng(20240611);
   int covered = 0;
