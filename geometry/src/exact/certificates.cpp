@@ -230,7 +230,7 @@ Proposition1Check certify_proposition1(const Vec2& prev, const Vec2& u, const Ve
   const double t = detail::lens_tolerance(a, b, tol);
   const std::vector<detail::GroupMember> members{detail::make_member(u, a, b, tol, nullptr)};
   Proposition1Check out = detail::group_proposition1(prev, next, members, {a, b}, t);
-  if (exact::within_distance(u, prev, t) || exact::within_distance(u, next, t)) {
+  if (exact::zero_leg(u, prev, t) || exact::zero_leg(u, next, t)) {
     out.pinned = true;
     out.kind = HandoverPointKind::NonTurning;
     out.pass = true;
@@ -242,7 +242,7 @@ KktCheck certify_kkt(const Vec2& prev, const Vec2& u, const Vec2& next, const Di
                      const CertificateTolerance& tol) {
   const double t = detail::lens_tolerance(a, b, tol);
   const detail::GroupMember member = detail::make_member(u, a, b, tol, nullptr);
-  if (exact::within_distance(u, prev, t) || exact::within_distance(u, next, t)) {
+  if (exact::zero_leg(u, prev, t) || exact::zero_leg(u, next, t)) {
     KktCheck out;
     out.tolerance = tol.direction;
     out.feasible = member.feasible;

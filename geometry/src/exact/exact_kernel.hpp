@@ -62,6 +62,15 @@ Measure segment_distance(const Vec2& u, const Vec2& p, const Vec2& q, double tol
 /// |q - p| <= tol.
 bool within_distance(const Vec2& p, const Vec2& q, double tol);
 
+/// Legs no longer than this are merged even with a zero tolerance: a shorter non-zero leg
+/// would underflow in the floating-point filters of the exact evaluation.
+inline constexpr double kMergeFloor = 1e-100;  // metres
+
+/// Whether the leg p -> q is taken as zero-length: |q - p| <= max(tol, kMergeFloor).
+inline bool zero_leg(const Vec2& p, const Vec2& q, double tol) {
+  return within_distance(p, q, tol > kMergeFloor ? tol : kMergeFloor);
+}
+
 /// An outward normal point - centre (computed exactly).
 struct NormalSource {
   Vec2 point;

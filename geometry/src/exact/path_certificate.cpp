@@ -61,10 +61,10 @@ PathCertificate certify_path(const Vec2& start, const Vec2& goal, const std::vec
 
   // Legs, and which legs are zero-length (their end points are merged).
   out.legs.reserve(n_disks);
-  std::vector<char> zero_leg(n_disks + 1, 0);  // zero_leg[n]: leg u_{n-1} -> u_n
+  std::vector<char> merged_leg(n_disks + 1, 0);  // merged_leg[n]: leg u_{n-1} -> u_n
   for (int n = 1; n <= n_disks; ++n) {
     out.legs.push_back(certify_segment_in_disk(points[n - 1], points[n], disks[n - 1], tol));
-    zero_leg[n] = exact::within_distance(points[n - 1], points[n], tol.position(disks[n - 1].radius)) ? 1 : 0;
+    merged_leg[n] = exact::zero_leg(points[n - 1], points[n], tol.position(disks[n - 1].radius)) ? 1 : 0;
   }
 
   std::vector<detail::GroupMember> members;
@@ -85,7 +85,7 @@ PathCertificate certify_path(const Vec2& start, const Vec2& goal, const std::vec
   int i = 0;
   while (i <= last) {
     int j = i;
-    while (j < last && zero_leg[j + 1] != 0) ++j;
+    while (j < last && merged_leg[j + 1] != 0) ++j;
     const int first = std::max(i, 1);
     const int final = std::min(j, last - 1);
     if (first <= final) {

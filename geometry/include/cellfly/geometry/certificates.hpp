@@ -19,8 +19,8 @@
 /// D_1..D_N (disks[0..N-1]). Handover point n lies in the lens (handover region)
 /// Lambda_n = D_n ∩ D_{n+1} (disks[n-1] ∩ disks[n]); leg n = u_{n-1} -> u_n lies in D_n.
 ///
-/// Zero-length legs. A leg shorter than the position tolerance is taken as zero: its end points
-/// are merged. In certify_path a run of merged handover points u_i..u_j is certified as one point
+/// Zero-length legs. A leg no longer than the position tolerance (and at least 1e-100 m) is
+/// taken as zero: its end points are merged. In certify_path a run of merged handover points u_i..u_j is certified as one point
 /// with its next distinct neighbours u_{i-1} and u_{j+1}: Proposition 1 asks every member to be
 /// collinear with those neighbours, or at an exact circle-circle intersection point of two disks
 /// among D_i..D_{j+1}; KKT asks e_prev + e_next (unit vectors from u_i to u_{i-1} and from u_j to
