@@ -5,6 +5,8 @@
 //   ninja -C build bench_certificates && ./build/tests/bench/bench_certificates
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "cellfly/core/generators/rng.hpp"
@@ -39,21 +41,35 @@ void BM_AlternatingIteration20(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(core::paper::alternate_handovers(problem));
 }
 
+// Args: chain (see chain20), and the iteration's stopping tolerance as a power of ten
+// (12: the default 1e-12). Counters describe the certified path.
 void BM_CertifyPath20(benchmark::State& state) {
   const core::SequenceProblem problem = chain20(state.range(0));
-  const auto path = core::paper::alternate_handovers(problem);
+  core::paper::AlternatingOptions options;
+  options.tolerance = std::pow(10.0, -static_cast<double>(state.range(1)));
+  const auto path = core::paper::alternate_handovers(problem, options);
   geometry::PathCertificate c;
   for (auto _ : state) {
     c = geometry::certify_path(problem.start, problem.goal, problem.disks, path.points);
     benchmark::DoNotOptimize(c);
   }
   int turning = 0;
-  for (const auto& p : c.points) turning += p.proposition1.kind == geometry::HandoverPointKind::Turning;
+  double max_offset = 0.0;  // largest distance of a non-turning point from its neighbours' segment
+  for (const auto& p : c.points) {
+    if (p.proposition1.kind == geometry::HandoverPointKind::Turning) {
+      ++turning;
+    } else {
+      max_offset = std::max(max_offset, p.proposition1.segment_distance);
+    }
+  }
   state.counters["handovers"] = static_cast<double>(c.points.size());
   state.counters["turning"] = turning;
   state.counters["inside_pass"] = c.inside.pass && c.handover_regions.pass ? 1 : 0;
   state.counters["prop1_failures"] = c.proposition1.failures;
   state.counters["kkt_failures"] = c.kkt.failures;
+  state.counters["max_offset_m"] = max_offset;
+  state.counters["sweeps"] = static_cast<double>(path.iterations);
+  state.counters["shorter_than_default_m"] = core::paper::alternate_handovers(problem).length - path.length;
 }
 
 // A degenerate 20-GBS chain: disks exactly tangent (centres 2R apart on a line at 30 degrees),
@@ -125,7 +141,10 @@ void BM_PlannerCensus(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_AlternatingIteration20)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CertifyPath20)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CertifyPath20)
+    ->ArgsProduct({{0, 1, 2, 3}, {12}})
+    ->Args({1, 15})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CertifyTangentChain20)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlannerCensus)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

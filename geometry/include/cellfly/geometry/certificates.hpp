@@ -121,7 +121,7 @@ struct KktCheck {
   bool pass = false;
   bool feasible = false;       ///< u within tolerance of its region (KKT includes feasibility)
   bool vacuous = false;        ///< pinned, or a one-point region (its normal cone is the plane)
-  int active_normals = 0;      ///< outward normals generating N(u): 0 interior, 1 arc, 2 corner
+  int active_normals = 0;      ///< normals generating N(u): 0 interior, 1 arc, 2 corner (more in a run)
   double bend = 0.0;           ///< |e_prev + e_next|
   double cone_distance = 0.0;  ///< distance of e_prev + e_next from N(u)
   double tolerance = 0.0;      ///< tol.direction
