@@ -1,9 +1,11 @@
 #include "cellfly/core/scenario_json.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -184,6 +186,25 @@ Station read_station(const json& s, std::size_t i, const json* radii, std::optio
   return st;
 }
 
+// Doubles near |x| are ulp(|x|) apart; once that step is more than half the membership slack
+// of the smallest disk, answers written back in these coordinates cannot be checked against
+// that disk (docs/numerics.md).
+void check_precision(const Scenario& sc, const Reader& r) {
+  double reach = std::max(sc.start.cwiseAbs().maxCoeff(), sc.goal.cwiseAbs().maxCoeff());
+  double smallest = sc.stations.front().radius;
+  for (const Station& s : sc.stations) {
+    reach = std::max(reach, s.position.cwiseAbs().maxCoeff());
+    smallest = std::min(smallest, s.radius);
+  }
+  const double step = std::nextafter(reach, std::numeric_limits<double>::infinity()) - reach;
+  const double tolerance = geometry::slack(smallest);
+  if (step > 0.5 * tolerance) {
+    r.fail("coordinates reach " + format(reach) + " m, where doubles are " + format(step) +
+           " m apart: too coarse for the " + format(tolerance) + " m tolerance of the smallest radius (" +
+           format(smallest) + " m); move the origin nearer the stations");
+  }
+}
+
 // The one-line reason nlohmann gives, without its "[json.exception...] " prefix.
 std::string short_reason(const std::string& what) {
   const auto at = what.find("] ");
@@ -272,10 +293,13 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
   sc.start = r.point(doc["start"], "start");
   sc.goal = r.point(doc["goal"], "goal");
   read_uav(doc, r, sc.uav);
+  check_precision(sc, r);
   return sc;
 }
 
-Scenario load_scenario(const std::filesystem::path& path) {
+Scenario load_scenario(const std::filesystem::path& path) { return load_scenario(path, kMaxScenarioBytes); }
+
+Scenario load_scenario(const std::filesystem::path& path, std::size_t max_bytes) {
   const std::string name = path.string();
   std::error_code ec;
   if (path.empty()) throw ScenarioError("no scenario file given (empty path)");
@@ -288,8 +312,10 @@ Scenario load_scenario(const std::filesystem::path& path) {
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxScenarioBytes) {
-      throw ScenarioError(name + ": larger than 256 MiB, too large for a scenario file");
+    if (text.size() > max_bytes) {
+      const std::string cap = max_bytes % (1u << 20) == 0 ? std::to_string(max_bytes >> 20) + " MiB"
+                                                           : std::to_string(max_bytes) + " bytes";
+      throw ScenarioError(name + ": larger than " + cap + ", too large for a scenario file");
     }
   }
   if (in.bad()) throw ScenarioError(name + ": read error");

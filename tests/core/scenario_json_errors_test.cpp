@@ -50,8 +50,14 @@ TEST(ScenarioErrors, ValidNeighboursLoad) {
   // Default budget: sqrt(10^5.41 - 77.5^2) = sqrt(257039.58 - 6006.25) = 501.03 m.
   EXPECT_NEAR(linked.stations[0].radius, 501.03, 0.01);
   // Limits are inclusive.
-  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[1e9, -1e9]], "radius": 1e-3, "start": [1e9, -1e9], "goal": [1e9, -1e9]})"));
-  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[0, 0]], "radius": 1e9, "start": [0, 0], "goal": [0, 0]})"));
+  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[1e9, -1e9]], "radius": 1e9, "start": [1e9, -1e9], "goal": [1e9, -1e9]})"));
+  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[0, 0]], "radius": 1e-3, "start": [0, 0], "goal": [0, 0]})"));
+  // Precision: a 1 m disk has a 2e-9 m tolerance. Doubles are 2^-31 = 4.7e-10 m apart at
+  // 4e6 m (accepted) and 2^-29 = 1.9e-9 m at 1e7 m, more than half the tolerance (refused).
+  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[4e6, 0]], "radius": 1, "start": [4e6, 0], "goal": [4e6, 0]})"));
+  EXPECT_THROW((void)parse_scenario(R"({"stations": [[1e7, 0]], "radius": 1, "start": [1e7, 0], "goal": [1e7, 0]})"), ScenarioError);
+  // UTM-like coordinates with 20 m cells: 5e6 m northings, step 2^-30 = 9.3e-10 m, tolerance 2.1e-8 m.
+  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[6e5, 5e6]], "radius": 20, "start": [6e5, 5e6], "goal": [6e5, 5e6]})"));
   // Ids are compared as given: "a" and "A" are different stations.
   EXPECT_NO_THROW((void)parse_scenario(
       R"({"stations": [{"id": "a", "x": 0, "y": 0}, {"id": "A", "x": 1, "y": 0}], "radius": 5, "start": [0, 0], "goal": [1, 0]})"));
@@ -100,10 +106,30 @@ TEST(ScenarioFileErrors, EmptyFile) {
   EXPECT_EQ(load_message(path), path.string() + ": empty file (expected a JSON object)");
 }
 
-// A device that never ends: the reader stops at the size cap instead of exhausting memory.
+// A device that never ends: the reader stops at the size cap instead of exhausting memory
+// (a 1 MiB cap here; the default of 256 MiB takes seconds under the sanitizers).
 TEST(ScenarioFileErrors, EndlessInputStopsAtTheCap) {
   if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
-  EXPECT_EQ(load_message("/dev/zero"), "/dev/zero: larger than 256 MiB, too large for a scenario file");
+  std::string message = "(no error)";
+  try {
+    (void)load_scenario("/dev/zero", 1u << 20);
+  } catch (const ScenarioError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message, "/dev/zero: larger than 1 MiB, too large for a scenario file");
+}
+
+TEST(ScenarioFileErrors, FileAboveTheCap) {
+  const auto path = temp_dir() / "big.json";
+  std::ofstream(path) << std::string(1001, ' ');
+  std::string message = "(no error)";
+  try {
+    (void)load_scenario(path, 1000);
+  } catch (const ScenarioError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message, path.string() + ": larger than 1000 bytes, too large for a scenario file");
+  EXPECT_EQ(kMaxScenarioBytes, 256u << 20);
 }
 
 TEST(ScenarioFileErrors, NameDefaultsToTheFileStem) {

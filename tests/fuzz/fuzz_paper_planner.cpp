@@ -39,8 +39,9 @@ struct Frame {
   double x0;
   double y0;
 };
-// Unit scale, the seed's 500 m cells (grid step 125 m), and 20 m cells around (1e6, -1e6).
-constexpr Frame kFrames[] = {{1.0, 0.0, 0.0}, {125.0, 0.0, 0.0}, {5.0, 1e6, -1e6}, {1.0, -3e5, 7e5}};
+// Unit scale, the seed's 500 m cells (grid step 125 m), 5 m steps around (1e6, -1e6), and unit
+// steps at 3.9e6 m, near the loader's precision limit for radii of 0.25 (docs/numerics.md).
+constexpr Frame kFrames[] = {{1.0, 0.0, 0.0}, {125.0, 0.0, 0.0}, {5.0, 1e6, -1e6}, {1.0, 3.9e6, -3.9e6}};
 
 Scenario decode(Bytes& in) {
   const std::uint8_t head = in.next();
@@ -96,16 +97,23 @@ PlanResult plan(const Scenario& sc, bool bound) {
   return paper::PaperPlanner(o).plan(sc);
 }
 
+// Coverage of the ends, decided here away from the tolerance's edge only: the planner works in
+// coordinates relative to the start, whose rounding may differ from these at the edge.
 void check_status(const Scenario& sc, const PlanResult& r) {
-  bool start_covered = false;
-  bool goal_covered = false;
+  bool start_inside = false;
+  bool goal_inside = false;
+  bool start_near = false;
+  bool goal_near = false;
   for (const Station& s : sc.stations) {
-    start_covered = start_covered || s.disk().contains(sc.start);
-    goal_covered = goal_covered || s.disk().contains(sc.goal);
+    const double slack = cellfly::geometry::slack(s.radius);
+    start_inside = start_inside || s.disk().signed_distance(sc.start) <= 0.5 * slack;
+    goal_inside = goal_inside || s.disk().signed_distance(sc.goal) <= 0.5 * slack;
+    start_near = start_near || s.disk().signed_distance(sc.start) <= 2.0 * slack;
+    goal_near = goal_near || s.disk().signed_distance(sc.goal) <= 2.0 * slack;
   }
-  if (r.status == PlanStatus::StartUncovered && start_covered) fail("start covered but reported uncovered", sc);
-  if (r.status == PlanStatus::GoalUncovered && goal_covered) fail("goal covered but reported uncovered", sc);
-  if (r.feasible() && !(start_covered && goal_covered)) fail("feasible with an uncovered end", sc);
+  if (r.status == PlanStatus::StartUncovered && start_inside) fail("start covered but reported uncovered", sc);
+  if (r.status == PlanStatus::GoalUncovered && goal_inside) fail("goal covered but reported uncovered", sc);
+  if (r.feasible() && !(start_near && goal_near)) fail("feasible with an uncovered end", sc);
 }
 
 }  // namespace

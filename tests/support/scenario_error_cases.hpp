@@ -113,6 +113,11 @@ inline std::vector<ScenarioErrorCase> scenario_error_cases() {
        "start must be [x, y], got an array of 1"},
       {"GoalTooFar", with_stations(R"("radius": 500, "start": [0, 0], "goal": [800, -1e10])"),
        "goal[1] = -1e+10 is out of range (|x| <= 1e9 m)"},
+      // Precision: at 1e8 m doubles are 2^-26 = 1.49012e-08 m apart, more than half the
+      // 1e-9 (1 + R) m tolerance of a 1 m disk (2e-9 m).
+      {"CoordinatesTooCoarse", R"({"stations": [[1e8, 0], [1e8, 1.5]], "radius": 1, "start": [1e8, 0], "goal": [1e8, 1]})",
+       "coordinates reach 1e+08 m, where doubles are 1.49012e-08 m apart: too coarse for the 2e-09 m tolerance of "
+       "the smallest radius (1 m); move the origin nearer the stations"},
       // Other fields.
       {"NameNotString", with_stations(R"("name": 3, )" + ok), "name must be a string, got number"},
       {"UavNotObject", with_stations(R"("uav": [30, 70], )" + ok), "uav must be an object, got array"},

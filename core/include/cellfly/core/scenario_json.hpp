@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -15,6 +16,8 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source = 
 
 /// Reads and parses a scenario file. Throws ScenarioError.
 Scenario load_scenario(const std::filesystem::path& path);
+/// The same with another cap on the file's size than kMaxScenarioBytes (scenario_limits.hpp).
+Scenario load_scenario(const std::filesystem::path& path, std::size_t max_bytes);
 
 /// The scenario as JSON text (object form of stations, per-station radii).
 std::string scenario_to_json(const Scenario& scenario);
