@@ -148,19 +148,23 @@ TEST(EdgeCases, FarFromTheOriginWithSmallRadii) {
   EXPECT_NEAR(lr.length, 30.0 * (2.0 * std::sqrt(3.25) + std::sqrt(0.08)), 1e-7);
 }
 
-// A random instance shrunk to radius 20 m and moved to (1e6, -1e6) keeps its answer (to the
-// iteration's tolerance) and its invariants.
+// A random instance shrunk to radius 20 m or 1 mm and moved to (1e6, -1e6) keeps its answer
+// (to the input's rounding: ulp(1e6) / 1 mm = 1.2e-7 relative) and its invariants. With 1 mm
+// radii, seed 27 came out 0.11% long before the planner moved to start-relative coordinates:
+// the dual bound's rounding at |x| = 1e6 exceeded the pruning margin.
 TEST(EdgeCases, TranslationToAMillionMetresKeepsTheAnswer) {
   LayoutOptions o;
-  o.stations = 12;
-  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    const Scenario sc = generate_instance(o, seed);
-    const PlanResult near = plan(sc);
-    const double scale = 20.0 / o.radius;
-    const PlanResult far = plan(translated(sc, {1e6, -1e6}, scale));
-    ASSERT_EQ(near.status, far.status) << "seed " << seed;
-    if (!near.feasible()) continue;
-    EXPECT_NEAR(far.length / scale, near.length, 1e-6 * near.length) << "seed " << seed;
+  o.stations = 10;
+  for (const double radius : {20.0, 1e-3}) {
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      const Scenario sc = generate_instance(o, seed);
+      const PlanResult near = plan(sc);
+      const double scale = radius / o.radius;
+      const PlanResult far = plan(translated(sc, {1e6, -1e6}, scale));
+      ASSERT_EQ(near.status, far.status) << "seed " << seed;
+      if (!near.feasible()) continue;
+      EXPECT_NEAR(far.length / scale, near.length, 1e-6 * near.length) << "seed " << seed << " radius " << radius;
+    }
   }
 }
 
