@@ -71,6 +71,18 @@ TEST(ScenarioErrors, TooManyStations) {
   EXPECT_EQ(message_of(text), "t.json: too many stations (1000001 > 1,000,000)");
 }
 
+// The JSON parser and the document's destructor are iterative: depth costs no stack.
+TEST(ScenarioErrors, DeeplyNestedArrays) {
+  const std::size_t depth = 200000;
+  EXPECT_EQ(message_of(std::string(depth, '[') + std::string(depth, ']')),
+            "t.json: the top level must be a JSON object, got array");
+  EXPECT_EQ(message_of(R"({"stations": )" + std::string(depth, '[') + std::string(depth, ']') + "}")
+                .rfind("t.json: stations[0] must be [x, y], got an array of 1", 0),
+            0u);
+  EXPECT_EQ(message_of(std::string(depth, '[')).rfind("t.json: not valid JSON: parse error at line 1, column 200001", 0),
+            0u);
+}
+
 std::filesystem::path temp_dir() {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("cellfly_loader_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
