@@ -9,5 +9,6 @@ void add_plan_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_tradeoff_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
+void add_reproduce_command(CLI::App& app);
 
 }  // namespace cellfly::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   cellfly::cli::add_demo_command(app);
   cellfly::cli::add_tradeoff_command(app);
   cellfly::cli::add_campaign_command(app);
+  cellfly::cli::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
