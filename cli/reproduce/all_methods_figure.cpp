@@ -18,7 +18,7 @@ FigureOutput all_methods_figure(const Context& ctx) {
     const std::string name = m == "method2" ? "method2 (Q = 8)" : m;
     drawings.push_back({&r, name + ": " + fixed(r.length, 1) + " m", ""});
     const double time = r.length / kSeedSpeed;
-    csv += name + "," + (r.feasible() ? "1" : "0") + "," + fixed(r.length, 6) + "," + fixed(time, 9) + "," +
+    csv += name + "," + (r.feasible() ? "1" : "0") + "," + fixed(r.length, 9) + "," + fixed(time, 9) + "," +
            sequence_text(ctx.scenario, r) + "," + fixed(plans.back().seconds, 6) + "\n";
     table += "| " + name + " | " + fixed(r.length, 1) + " | " + fixed(time, 2) + " | " + sequence_text(ctx.scenario, r) +
              " | " + fixed(1000.0 * plans.back().seconds, 2) + " |\n";
