@@ -9,7 +9,8 @@
 #include <stdexcept>
 
 #include "cellfly/geometry/circle_intersection.hpp"
-#include "support/seeded_property.hpp"
+#include "core/support/seeded_property.hpp"
+#include "support/uniform_in.hpp"
 
 namespace cellfly::geometry {
 namespace {

@@ -6,7 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "support/seeded_property.hpp"
+#include "core/support/seeded_property.hpp"
+#include "support/uniform_in.hpp"
 
 namespace cellfly::geometry {
 namespace {

@@ -8,7 +8,8 @@
 #include "cellfly/core/global/global_network.hpp"
 #include "core/global/brute_force_shortest_path.hpp"
 #include "core/global/path_checks.hpp"
-#include "support/seeded_property.hpp"
+#include "core/support/seeded_property.hpp"
+#include "support/uniform_in.hpp"
 
 namespace cellfly::core::global {
 namespace {
