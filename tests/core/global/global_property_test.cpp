@@ -1,4 +1,5 @@
-// global == an independent brute-force visibility graph on random instances.
+// global == the reference visibility method, and an independent brute-force visibility graph,
+// on random instances.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
@@ -6,6 +7,7 @@
 
 #include "cellfly/core/generators/instance_generator.hpp"
 #include "cellfly/core/global/global_network.hpp"
+#include "cellfly/core/visibility/visibility_planner.hpp"
 #include "core/global/brute_force_shortest_path.hpp"
 #include "core/global/path_checks.hpp"
 #include "core/support/seeded_property.hpp"
@@ -24,9 +26,27 @@ PlanStatus expected_status(const BruteForcePath& bf) {
   return bf.found ? PlanStatus::Planned : PlanStatus::Disconnected;
 }
 
-void check_equal(const std::vector<Disk>& disks, const Vec2& s, const Vec2& t) {
+// `same_sequence`: also require the same association (not when start or goal lies on a cell
+// boundary, where either cell serves it).
+void check_equal(const std::vector<Disk>& disks, const Vec2& s, const Vec2& t, bool same_sequence = true) {
   const GlobalNetwork net(disks);
-  const PlanResult r = net.query(s, t);
+  QueryStats stats;
+  const PlanResult r = net.query(s, t, &stats);
+  RC_CLASSIFY(!r.feasible(), "infeasible");
+  RC_CLASSIFY(r.feasible() && stats.straight, "straight");
+  RC_CLASSIFY(r.feasible() && !stats.straight, "searched");
+  Scenario sc;
+  for (std::size_t i = 0; i < disks.size(); ++i) sc.stations.push_back({"g" + std::to_string(i), disks[i].center, disks[i].radius});
+  sc.start = s;
+  sc.goal = t;
+  const PlanResult vis = visibility::VisibilityPlanner().plan(sc);
+  RC_ASSERT(r.status == vis.status);
+  if (vis.feasible()) {
+    RC_LOG() << "global " << r.length << " visibility " << vis.length << "\n";
+    RC_ASSERT(std::abs(r.length - vis.length) <= 1e-9 * std::max(1.0, vis.length));
+    RC_LOG() << "sequences: " << ::testing::PrintToString(r.sequence) << " vs " << ::testing::PrintToString(vis.sequence) << "\n";
+    if (same_sequence) RC_ASSERT(r.sequence == vis.sequence);
+  }
   const BruteForcePath bf = brute_force_shortest_path(disks, s, t);
   RC_ASSERT(r.status == expected_status(bf));
   if (!bf.found) return;
@@ -53,17 +73,17 @@ void check_generated(Layout layout, int max_stations) {
   check_equal(sc.disks(), sc.start, sc.goal);
 }
 
-TEST(GlobalProperty, UniformLayoutsMatchBruteForce) {
+TEST(GlobalProperty, UniformLayoutsMatchVisibility) {
   cellfly::testing::check_seeded([] { check_generated(Layout::Uniform, 60); }, 4101, 400);
 }
 
-TEST(GlobalProperty, HexLayoutsMatchBruteForce) {
+TEST(GlobalProperty, HexLayoutsMatchVisibility) {
   cellfly::testing::check_seeded([] { check_generated(Layout::Hex, 60); }, 4102, 400);
 }
 
 // Small unit-scale maps with unequal radii (nested, tangent-ish and far-apart disks), and
 // start/goal anywhere in the box (often uncovered or disconnected).
-TEST(GlobalProperty, UnequalRadiiMatchBruteForce) {
+TEST(GlobalProperty, UnequalRadiiMatchVisibility) {
   cellfly::testing::check_seeded(
       [] {
         const int n = *uniform_in(1, 25);
@@ -76,17 +96,17 @@ TEST(GlobalProperty, UnequalRadiiMatchBruteForce) {
         const Vec2 t(*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0);
         check_equal(disks, s, t);
       },
-      4103, 500);
+      4103, 1500);
 }
 
 // Start and goal at lens corners and on portals: the degenerate places of the search.
-TEST(GlobalProperty, EndpointsAtCornersMatchBruteForce) {
+TEST(GlobalProperty, EndpointsAtCornersMatchVisibility) {
   cellfly::testing::check_seeded(
       [] {
         LayoutOptions o;
         o.layout = Layout::Hex;
-        o.stations = static_cast<std::size_t>(*uniform_in(2, 30));
-        o.isd = 800.0;
+        o.stations = static_cast<std::size_t>(*uniform_in(2, 61));
+        o.isd = *uniform_in(700, 1001);
         const Scenario sc = generate_instance(o, *uniform_in<std::uint64_t>(0, 1000000));
         const GlobalNetwork net(sc);
         const auto& portals = net.decomposition().portals;
@@ -99,7 +119,7 @@ TEST(GlobalProperty, EndpointsAtCornersMatchBruteForce) {
             default: return Vec2(0.5 * (p.end0 + p.end1));
           }
         };
-        check_equal(sc.disks(), pick(), pick());
+        check_equal(sc.disks(), pick(), pick(), false);
       },
       4104, 300);
 }
