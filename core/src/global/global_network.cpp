@@ -173,6 +173,7 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
 
   detail::SearchInput in;
   in.mesh = &nav_;
+  in.vertex_count = nav_.vertices.size();
   in.start = start;
   in.goal = goal;
   in.tol = tol_;

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <queue>
 #include <string>
 #include <unordered_map>
 
@@ -88,10 +87,48 @@ void keep_non_negative(double& lo, double& hi, double f0, double f1, double eps)
   }
 }
 
+// Per-thread storage reused by successive searches (no allocation or clearing per query):
+// the best g of each corner, valid when its stamp is the current search's.
+struct Workspace {
+  std::vector<double> root_g;
+  std::vector<std::uint32_t> root_stamp;
+  std::uint32_t stamp = 0;
+  std::vector<Node> nodes;
+  std::vector<OpenEntry> heap;
+
+  void begin(std::size_t ids) {
+    if (root_g.size() < ids) {
+      root_g.assign(ids, 0.0);
+      root_stamp.assign(ids, 0);
+      stamp = 0;
+    }
+    if (++stamp == 0) {  // wrapped around: forget every stamp
+      std::fill(root_stamp.begin(), root_stamp.end(), 0);
+      stamp = 1;
+    }
+    nodes.clear();
+    heap.clear();
+  }
+};
+
+Workspace& workspace() {
+  thread_local Workspace ws;
+  return ws;
+}
+
 class IntervalSearch {
  public:
   IntervalSearch(const SearchInput& in, QueryStats& stats)
-      : in_(in), mesh_(*in.mesh), stats_(stats), eps_g_(in.tol) {}
+      : in_(in),
+        mesh_(*in.mesh),
+        stats_(stats),
+        eps_g_(in.tol),
+        ws_(workspace()),
+        nodes_(ws_.nodes),
+        open_(ws_.heap),
+        vertex_ids_(static_cast<int>(in.vertex_count)) {
+    ws_.begin(in.vertex_count + 2 * mesh_.portals.size());
+  }
 
   SearchPath run() {
     for (int c : in_.start_cells) {
@@ -103,8 +140,9 @@ class IntervalSearch {
     }
     push_all();
     while (!open_.empty()) {
-      const OpenEntry top = open_.top();
-      open_.pop();
+      std::pop_heap(open_.begin(), open_.end(), OpenOrder());
+      const OpenEntry top = open_.back();
+      open_.pop_back();
       const Node& n = nodes_[static_cast<std::size_t>(top.node)];
       if (dominated(n)) {
         ++stats_.nodes_pruned;
@@ -129,11 +167,17 @@ class IntervalSearch {
   const geometry::ConvexMesh& mesh_;
   QueryStats& stats_;
   double eps_g_;
-  std::vector<Node> nodes_;
+  Workspace& ws_;
+  std::vector<Node>& nodes_;
+  std::vector<OpenEntry>& open_;  // a binary heap (OpenOrder)
+  int vertex_ids_ = 0;
   std::vector<int> fresh_;  // nodes made by the last expansion, not yet on the open list
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
-  std::unordered_map<int, double> root_g_;                // best path length found to each corner
   std::unordered_map<std::uint64_t, double> full_view_;  // (root, cell) expanded whole, with g
+
+  // Slot of a corner id in the workspace: vertex ids first, then portal ends.
+  [[nodiscard]] std::size_t slot(int id) const {
+    return id >= 0 ? static_cast<std::size_t>(id) : static_cast<std::size_t>(vertex_ids_) + static_cast<std::size_t>(-2 - id);
+  }
 
   [[nodiscard]] const Portal& portal(int k) const { return mesh_.portals[static_cast<std::size_t>(k)]; }
   // The corner at one end of a portal: its vertex id when the mesh numbers corners, else an
@@ -155,24 +199,29 @@ class IntervalSearch {
 
   [[nodiscard]] bool dominated(const Node& n) const {
     if (n.root_id == -1) return false;
-    const auto it = root_g_.find(n.root_id);
-    return it != root_g_.end() && it->second + eps_g_ < n.g;
+    const std::size_t k = slot(n.root_id);
+    return ws_.root_stamp[k] == ws_.stamp && ws_.root_g[k] + eps_g_ < n.g;
   }
   // Records g as a way to reach corner `id`; false when it was reached more cheaply.
   bool claim_root(int id, double g) {
-    const auto [it, inserted] = root_g_.try_emplace(id, g);
-    if (inserted) return true;
-    if (it->second + eps_g_ < g) {
+    const std::size_t k = slot(id);
+    if (ws_.root_stamp[k] != ws_.stamp) {
+      ws_.root_stamp[k] = ws_.stamp;
+      ws_.root_g[k] = g;
+      return true;
+    }
+    if (ws_.root_g[k] + eps_g_ < g) {
       ++stats_.nodes_pruned;
       return false;
     }
-    it->second = std::min(it->second, g);
+    ws_.root_g[k] = std::min(ws_.root_g[k], g);
     return true;
   }
 
   void push_all() {
     for (int k : fresh_) {
-      open_.push({nodes_[static_cast<std::size_t>(k)].f, nodes_[static_cast<std::size_t>(k)].g, k});
+      open_.push_back({nodes_[static_cast<std::size_t>(k)].f, nodes_[static_cast<std::size_t>(k)].g, k});
+      std::push_heap(open_.begin(), open_.end(), OpenOrder());
       ++stats_.nodes_pushed;
     }
     fresh_.clear();

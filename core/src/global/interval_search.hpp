@@ -17,6 +17,7 @@ struct SearchInput {
   Vec2 goal{0.0, 0.0};
   std::vector<int> start_cells;
   std::vector<int> goal_cells;
+  std::size_t vertex_count = 0;     ///< corner ids of the mesh's portals are below this
   double tol = 1e-9;                ///< length tolerance of the predicates
   std::size_t max_nodes = 4000000;  ///< LimitError beyond (about 300 MB of nodes)
 };
