@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,18 @@ struct SequenceSolution {
   long iterations = 0;
   double kkt_error = 0.0;    ///< solver-reported optimality error, where it has one
   double wall_time_s = 0.0;
+
+  double primal_infeasibility = 0.0;  ///< final solve's constraint violation (inf_pr), scaled units
+  double dual_infeasibility = 0.0;    ///< final solve's stationarity error (inf_du), scaled units
+  bool feasible = false;              ///< the returned points pass check_feasibility
+  double max_violation = 0.0;         ///< of the returned points, metres (> 0: outside a disk)
+  int clamped_points = 0;             ///< handover points moved into their lens after the solve
+  std::string formulation;            ///< how the answer was obtained (stages, polish)
+  /// y_1..y_N, |y_n| <= 1: the solver's dual point (from its smoothed multipliers), for
+  /// dual_lower_bound / the hint of dual_bound_from_path (empty when the solver has none).
+  std::vector<Vec2> multipliers;
+  /// dual_lower_bound(problem, multipliers) as computed by the solver (-inf without multipliers).
+  double lower_bound = -std::numeric_limits<double>::infinity();
 };
 
 /// |a - b| / max(|a|, |b|, 1e-300): the agreement measure used across the layer.

@@ -1,0 +1,157 @@
+#include "cellfly/verify/dual_bound.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "cellfly/geometry/lens.hpp"
+
+namespace cellfly::verify {
+
+namespace {
+
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
+
+Vec2 into_unit_ball(const Vec2& v) {
+  const double n = v.norm();
+  return n > 1.0 ? Vec2(v / n) : v;
+}
+
+// LB evaluated relative to the start: the bound is translation invariant, and small
+// coordinates keep the products accurate far from the origin.
+DualBound evaluate(const SequenceProblem& p, std::vector<Vec2> y) {
+  const std::size_t n_disks = p.disks.size();
+  DualBound out;
+  for (Vec2& v : y) v = into_unit_ball(v);
+  const Vec2 goal = p.goal - p.start;
+  double bound = y[n_disks - 1].dot(goal);
+  double magnitude = std::abs(bound);
+  double margin = 0.0;
+  out.minimisers.resize(n_disks - 1);
+  for (std::size_t n = 0; n + 1 < n_disks; ++n) {
+    const geometry::Lens lens{{p.disks[n].center - p.start, p.disks[n].radius},
+                              {p.disks[n + 1].center - p.start, p.disks[n + 1].radius}};
+    const Vec2 c = y[n] - y[n + 1];
+    const Vec2 w = lens.minimise_linear(c);
+    const double term = c.dot(w);
+    bound += term;
+    magnitude += std::abs(term);
+    // A constructed minimiser is off by a few ulps of the coordinates involved.
+    margin += c.norm() * 64.0 * kUnitRoundoff *
+              (w.norm() + lens.a.center.norm() + lens.a.radius + lens.b.center.norm() + lens.b.radius);
+    out.minimisers[n] = w + p.start;
+  }
+  margin += 4.0 * static_cast<double>(n_disks + 1) * kUnitRoundoff * magnitude;
+  out.rounding_margin = margin;
+  out.lower_bound = bound - margin;
+  out.initial_bound = out.lower_bound;
+  out.y = std::move(y);
+  return out;
+}
+
+}  // namespace
+
+DualBound dual_lower_bound(const SequenceProblem& problem, const std::vector<Vec2>& y) {
+  if (problem.disks.empty()) throw std::invalid_argument("dual_lower_bound: empty sequence");
+  if (y.size() != problem.disks.size()) {
+    throw std::invalid_argument("dual_lower_bound: y needs one vector per leg (N = number of disks)");
+  }
+  return evaluate(problem, y);
+}
+
+DualBound dual_bound_from_path(const SequenceProblem& problem, const std::vector<Vec2>& points,
+                               const std::vector<Vec2>* hint, const DualBoundOptions& options) {
+  const std::size_t n_legs = problem.disks.size();
+  if (n_legs == 0) throw std::invalid_argument("dual_bound_from_path: empty sequence");
+  if (points.size() != n_legs + 1) throw std::invalid_argument("dual_bound_from_path: a path needs N+1 points");
+  if (hint != nullptr && hint->size() != n_legs) {
+    throw std::invalid_argument("dual_bound_from_path: the hint needs one vector per leg");
+  }
+  const double upper = core::polyline_length(points);
+  const double vanish = options.vanish_tolerance * std::max(upper, problem.disks.front().radius);
+
+  std::vector<Vec2> y(n_legs, Vec2(0.0, 0.0));
+  std::vector<char> free(n_legs, 0);
+  int free_count = 0;
+  for (std::size_t n = 0; n < n_legs; ++n) {
+    const Vec2 d = points[n + 1] - points[n];
+    const double len = d.norm();
+    if (len > vanish) {
+      y[n] = d / len;
+    } else {
+      free[n] = 1;
+      ++free_count;
+    }
+  }
+  // Starting values for vanished legs: the hint, else interpolation between known neighbours.
+  for (std::size_t n = 0; n < n_legs; ++n) {
+    if (!free[n]) continue;
+    if (hint != nullptr) {
+      y[n] = into_unit_ball((*hint)[n]);
+      continue;
+    }
+    std::size_t lo = n;
+    while (lo > 0 && free[lo]) --lo;
+    std::size_t hi = n;
+    while (hi + 1 < n_legs && free[hi]) ++hi;
+    const bool has_lo = !free[lo];
+    const bool has_hi = !free[hi];
+    if (has_lo && has_hi) {
+      const double s = static_cast<double>(n - lo) / static_cast<double>(hi - lo);
+      y[n] = (1.0 - s) * y[lo] + s * y[hi];
+    } else if (has_lo) {
+      y[n] = y[lo];
+    } else if (has_hi) {
+      y[n] = y[hi];
+    } else {
+      const Vec2 d = problem.goal - problem.start;
+      y[n] = d.norm() > 0.0 ? Vec2(d.normalized()) : Vec2(0.0, 0.0);
+    }
+  }
+
+  DualBound best = evaluate(problem, y);
+  if (hint != nullptr) {
+    // A solver's multipliers are a dual point in their own right (near-vanished legs of a
+    // smoothed path have unreliable directions): keep whichever start is better.
+    DualBound from_hint = evaluate(problem, *hint);
+    if (from_hint.lower_bound > best.lower_bound) best = std::move(from_hint);
+  }
+  best.free_legs = free_count;
+  const double initial = best.lower_bound;
+  if (options.repair_all_legs) std::fill(free.begin(), free.end(), 1);
+  const bool any_free = std::any_of(free.begin(), free.end(), [](char f) { return f != 0; });
+
+  DualBound current = best;
+  for (int step = 0; any_free && step < options.repair_steps; ++step) {
+    const double gap = upper - current.lower_bound;
+    if (gap <= 1e-13 * std::max(1.0, upper)) break;
+    // A supergradient of LB in y_n is w_n - w_{n-1}, the n-th leg of the minimisers' path.
+    std::vector<Vec2> g(n_legs);
+    double g2 = 0.0;
+    for (std::size_t n = 0; n < n_legs; ++n) {
+      const Vec2 from = n == 0 ? problem.start : current.minimisers[n - 1];
+      const Vec2 to = n + 1 == n_legs ? problem.goal : current.minimisers[n];
+      g[n] = free[n] ? Vec2(to - from) : Vec2(0.0, 0.0);
+      g2 += g[n].squaredNorm();
+    }
+    if (g2 <= 0.0) break;  // the free y are optimal for these minimisers
+    const double alpha = gap / g2;
+    std::vector<Vec2> next = current.y;
+    for (std::size_t n = 0; n < n_legs; ++n) {
+      if (free[n]) next[n] = into_unit_ball(next[n] + alpha * g[n]);
+    }
+    current = evaluate(problem, next);
+    best.repair_steps = step + 1;
+    if (current.lower_bound > best.lower_bound) {
+      const int steps = best.repair_steps;
+      best = current;
+      best.repair_steps = steps;
+      best.free_legs = free_count;
+    }
+  }
+  best.initial_bound = initial;
+  return best;
+}
+
+}  // namespace cellfly::verify
