@@ -191,6 +191,9 @@ Station read_station(const json& s, std::size_t i, const json* radii, std::optio
 // that disk (docs/numerics.md).
 void check_precision(const Scenario& sc, const Reader& r) {
   double reach = std::max(sc.start.cwiseAbs().maxCoeff(), sc.goal.cwiseAbs().maxCoeff());
+  for (const Query& q : sc.queries) {
+    reach = std::max({reach, q.start.cwiseAbs().maxCoeff(), q.goal.cwiseAbs().maxCoeff()});
+  }
   double smallest = sc.stations.front().radius;
   for (const Station& s : sc.stations) {
     reach = std::max(reach, s.position.cwiseAbs().maxCoeff());
@@ -225,9 +228,9 @@ bool is_non_finite_word(std::string_view text, std::size_t at) {
   return word == "nan" || word == "inf" || word == "infinity";
 }
 
-json parse_document(std::string_view text, const Reader& r) {
+json parse_document(std::string_view text, const Reader& r, const char* expected = "a JSON object") {
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
-    r.fail("empty file (expected a JSON object)");
+    r.fail(std::string("empty file (expected ") + expected + ")");
   }
   try {
     return json::parse(text.begin(), text.end());
@@ -242,6 +245,52 @@ json parse_document(std::string_view text, const Reader& r) {
   } catch (const json::exception& e) {
     r.fail("not valid JSON: " + short_reason(e.what()));
   }
+}
+
+// An array of {"start": [x, y], "goal": [x, y]}, located as `where` in messages.
+std::vector<Query> read_queries(const json& list, const std::string& where, const Reader& r) {
+  if (!list.is_array()) {
+    r.fail(where + " must be an array of {\"start\": [x, y], \"goal\": [x, y]}, got " + type_name(list));
+  }
+  if (list.empty()) r.fail(where + " is empty: at least one query is needed");
+  if (list.size() > kMaxQueries) {
+    r.fail("too many queries (" + std::to_string(list.size()) + " > 1,000,000)");
+  }
+  std::vector<Query> out;
+  out.reserve(list.size());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    const json& q = list[i];
+    if (!q.is_object()) r.fail(at + " must be an object with \"start\" and \"goal\", got " + type_name(q));
+    if (!q.contains("start")) r.fail(at + " has no \"start\"");
+    if (!q.contains("goal")) r.fail(at + " has no \"goal\"");
+    out.push_back({r.point(q["start"], at + ".start"), r.point(q["goal"], at + ".goal")});
+  }
+  return out;
+}
+
+// The file's text, at most max_bytes; `kind` ("scenario file", ...) names it in messages.
+std::string read_capped(const std::filesystem::path& path, std::size_t max_bytes, const std::string& kind) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (path.empty()) throw ScenarioError("no " + kind + " given (empty path)");
+  if (!std::filesystem::exists(path, ec)) throw ScenarioError(name + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) throw ScenarioError(name + ": is a directory, not a " + kind);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(name + ": cannot be read (permission denied?)");
+  // Read at most the cap (plus one byte to detect more): pipes and devices have no size.
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes) {
+      const std::string cap = max_bytes % (1u << 20) == 0 ? std::to_string(max_bytes >> 20) + " MiB"
+                                                           : std::to_string(max_bytes) + " bytes";
+      throw ScenarioError(name + ": larger than " + cap + ", too large for a " + kind);
+    }
+  }
+  if (in.bad()) throw ScenarioError(name + ": read error");
+  return text;
 }
 
 }  // namespace
@@ -292,6 +341,7 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
   if (!doc.contains("goal")) r.fail("missing \"goal\"");
   sc.start = r.point(doc["start"], "start");
   sc.goal = r.point(doc["goal"], "goal");
+  if (doc.contains("queries")) sc.queries = read_queries(doc["queries"], "queries", r);
   read_uav(doc, r, sc.uav);
   check_precision(sc, r);
   return sc;
@@ -300,28 +350,22 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
 Scenario load_scenario(const std::filesystem::path& path) { return load_scenario(path, kMaxScenarioBytes); }
 
 Scenario load_scenario(const std::filesystem::path& path, std::size_t max_bytes) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (path.empty()) throw ScenarioError("no scenario file given (empty path)");
-  if (!std::filesystem::exists(path, ec)) throw ScenarioError(name + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw ScenarioError(name + ": is a directory, not a scenario file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(name + ": cannot be read (permission denied?)");
-  // Read at most the cap (plus one byte to detect more): pipes and devices have no size.
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_bytes) {
-      const std::string cap = max_bytes % (1u << 20) == 0 ? std::to_string(max_bytes >> 20) + " MiB"
-                                                           : std::to_string(max_bytes) + " bytes";
-      throw ScenarioError(name + ": larger than " + cap + ", too large for a scenario file");
-    }
-  }
-  if (in.bad()) throw ScenarioError(name + ": read error");
-  Scenario sc = parse_scenario(text, name);
+  Scenario sc = parse_scenario(read_capped(path, max_bytes, "scenario file"), path.string());
   if (sc.name.empty()) sc.name = path.stem().string();
   return sc;
+}
+
+std::vector<Query> parse_queries(std::string_view json_text, const std::string& source) {
+  const Reader r(source);
+  const json doc = parse_document(json_text, r, "a JSON array");
+  if (!doc.is_array()) {
+    r.fail("the top level must be an array of {\"start\": [x, y], \"goal\": [x, y]}, got " + type_name(doc));
+  }
+  return read_queries(doc, "queries", r);
+}
+
+std::vector<Query> load_queries(const std::filesystem::path& path) {
+  return parse_queries(read_capped(path, kMaxScenarioBytes, "queries file"), path.string());
 }
 
 std::string scenario_to_json(const Scenario& sc) {
@@ -334,6 +378,13 @@ std::string scenario_to_json(const Scenario& sc) {
   doc["stations"] = stations;
   doc["start"] = {sc.start.x(), sc.start.y()};
   doc["goal"] = {sc.goal.x(), sc.goal.y()};
+  if (!sc.queries.empty()) {
+    json queries = json::array();
+    for (const Query& q : sc.queries) {
+      queries.push_back({{"start", {q.start.x(), q.start.y()}}, {"goal", {q.goal.x(), q.goal.y()}}});
+    }
+    doc["queries"] = queries;
+  }
   const EnergyParams& e = sc.uav.energy;
   doc["uav"] = {{"speed", sc.uav.speed},       {"max_speed", sc.uav.max_speed},
                 {"P0", e.blade_profile_power}, {"Pi", e.induced_power},

@@ -124,6 +124,16 @@ inline std::vector<ScenarioErrorCase> scenario_error_cases() {
       {"UavSpeedZero", with_stations(R"("uav": {"speed": 0}, )" + ok), "uav.speed must be positive, got 0"},
       {"UavSpeedAboveMax", with_stations(R"("uav": {"speed": 80, "max_speed": 70}, )" + ok),
        "uav.speed (80) exceeds uav.max_speed (70)"},
+      // The optional "queries" (further start -> goal pairs).
+      {"QueriesNotArray", with_stations(R"("queries": {"start": [0, 0]}, )" + ok),
+       R"(queries must be an array of {"start": [x, y], "goal": [x, y]}, got object)"},
+      {"QueriesEmpty", with_stations(R"("queries": [], )" + ok), "queries is empty: at least one query is needed"},
+      {"QueryNotObject", with_stations(R"("queries": [[0, 0, 800, 0]], )" + ok),
+       R"(queries[0] must be an object with "start" and "goal", got array)"},
+      {"QueryWithoutGoal", with_stations(R"("queries": [{"start": [0, 0], "goal": [1, 0]}, {"start": [0, 0]}], )" + ok),
+       R"(queries[1] has no "goal")"},
+      {"QueryCoordinateString", with_stations(R"("queries": [{"start": [0, "0"], "goal": [1, 0]}], )" + ok),
+       "queries[0].start[1] must be a number, got string"},
       {"InvalidUtf8", with_stations(R"("name": ")" "\xff\xfe" R"(", )" + ok),
        "not valid JSON: parse error at line 1, column 43: syntax error while parsing value - invalid string: "
        "ill-formed UTF-8 byte",

@@ -14,4 +14,12 @@ PlanResult GlobalPlanner::plan(const Scenario& scenario) {
   return result;
 }
 
+std::vector<PlanResult> GlobalPlanner::plan_queries(const Scenario& scenario, const std::vector<Query>& queries) {
+  const GlobalNetwork network(scenario);
+  std::vector<PlanResult> out;
+  out.reserve(queries.size());
+  for (const Query& q : queries) out.push_back(network.query(q.start, q.goal));  // wall time: the query alone
+  return out;
+}
+
 }  // namespace cellfly::core::global

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "cellfly/core/plan_result.hpp"
 #include "cellfly/core/scenario.hpp"
@@ -14,6 +15,11 @@ class Planner {
   [[nodiscard]] virtual std::string name() const = 0;
   /// Plans start -> goal. Infeasibility is a status; limits exceeded throw LimitError.
   virtual PlanResult plan(const Scenario& scenario) = 0;
+  /// Plans each start -> goal pair of `queries` on the scenario's network (its own start and
+  /// goal are ignored): result i answers queries[i] exactly as plan() would on the scenario
+  /// with that start and goal. The default plans them one by one; methods that preprocess a
+  /// network (global) do it once.
+  virtual std::vector<PlanResult> plan_queries(const Scenario& scenario, const std::vector<Query>& queries);
 };
 
 }  // namespace cellfly::core

@@ -26,6 +26,12 @@ struct UavParams {
   EnergyParams energy;      ///< rotary-wing propulsion model (math.md section 7)
 };
 
+/// One start -> goal pair on a network.
+struct Query {
+  Vec2 start{0.0, 0.0};
+  Vec2 goal{0.0, 0.0};
+};
+
 /// One planning instance: stations, take-off and landing points, UAV parameters.
 struct Scenario {
   std::string name;
@@ -33,6 +39,9 @@ struct Scenario {
   Vec2 start{0.0, 0.0};
   Vec2 goal{0.0, 0.0};
   UavParams uav;
+  /// Further start -> goal pairs on the same network (the file's optional "queries"), for
+  /// Planner::plan_queries; plan() answers start -> goal only.
+  std::vector<Query> queries;
 
   [[nodiscard]] std::vector<Disk> disks() const;
   [[nodiscard]] Disk disk(std::size_t i) const { return stations[i].disk(); }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "cellfly/core/scenario.hpp"
 #include "cellfly/core/scenario_error.hpp"
@@ -18,6 +19,13 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source = 
 Scenario load_scenario(const std::filesystem::path& path);
 /// The same with another cap on the file's size than kMaxScenarioBytes (scenario_limits.hpp).
 Scenario load_scenario(const std::filesystem::path& path, std::size_t max_bytes);
+
+/// Parses start -> goal pairs, `[{"start": [x, y], "goal": [x, y]}, ...]`; `source` names the
+/// text in error messages. Throws ScenarioError with one clear line on any bad input.
+std::vector<Query> parse_queries(std::string_view json_text, const std::string& source = "<queries>");
+
+/// Reads and parses a queries file (at most kMaxScenarioBytes). Throws ScenarioError.
+std::vector<Query> load_queries(const std::filesystem::path& path);
 
 /// The scenario as JSON text (object form of stations, per-station radii).
 std::string scenario_to_json(const Scenario& scenario);

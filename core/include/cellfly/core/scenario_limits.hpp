@@ -12,5 +12,6 @@ inline constexpr double kMaxRadius = 1e9;                   ///< coverage radius
 inline constexpr double kMaxDecibels = 1000.0;              ///< |snr_ref_db|, |snr_min_db|
 inline constexpr std::size_t kMaxStations = 1'000'000;      ///< stations in one scenario
 inline constexpr std::size_t kMaxScenarioBytes = 256u << 20;  ///< size of a scenario file
+inline constexpr std::size_t kMaxQueries = 1'000'000;       ///< start -> goal pairs in one file
 
 }  // namespace cellfly::core

@@ -1,0 +1,128 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/run_command.hpp"
+
+namespace cellfly::test {
+namespace {
+
+using nlohmann::json;
+
+// Four unit-ish disks in an L, and one far away (unreachable).
+const char* kNetwork = R"({"name": "ell", "stations": [[0, 0], [800, 0], [1600, 0], [1600, 800], [5000, 5000]],
+  "radius": 500, "start": [0, 0], "goal": [1600, 800])";
+
+const char* kQueries = R"([{"start": [-300, 100], "goal": [1700, 1000]},
+  {"start": [1600, 900], "goal": [0, -200]},
+  {"start": [800, 0], "goal": [800, 0]},
+  {"start": [0, 0], "goal": [5000, 5100]},
+  {"start": [3000, 3000], "goal": [0, 0]}])";
+
+// Equal JSON values, numbers to 1e-9 relative (a search may break ties between equally long
+// paths differently, which moves a handover point by an ulp).
+void expect_same_json(const json& a, const json& b, const std::string& at) {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>();
+    const double y = b.get<double>();
+    EXPECT_LE(std::abs(x - y), 1e-9 * std::max({1.0, std::abs(x), std::abs(y)})) << at;
+    return;
+  }
+  ASSERT_EQ(a.type(), b.type()) << at;
+  if (a.is_object()) {
+    ASSERT_EQ(a.size(), b.size()) << at;
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      ASSERT_TRUE(b.contains(it.key())) << at << "." << it.key();
+      expect_same_json(it.value(), b[it.key()], at + "." + it.key());
+    }
+  } else if (a.is_array()) {
+    ASSERT_EQ(a.size(), b.size()) << at;
+    for (std::size_t i = 0; i < a.size(); ++i) expect_same_json(a[i], b[i], at + "[" + std::to_string(i) + "]");
+  } else {
+    EXPECT_EQ(a, b) << at;
+  }
+}
+
+json without_timing(json doc) {
+  doc.erase("wall_time_s");
+  return doc;
+}
+
+// The single plan of one query: the scenario written again with that start and goal.
+json single_plan(const TempDir& dir, const json& query, const std::string& method) {
+  json sc = json::parse(std::string(kNetwork) + "}");
+  sc["start"] = query["start"];
+  sc["goal"] = query["goal"];
+  const auto file = dir.write("ell.json", sc.dump());
+  const CommandResult r = run_cellfly("plan '" + file.string() + "' --method " + method + " --json -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return json::parse(r.out);
+}
+
+void expect_each_equals_a_single_plan(const std::string& method) {
+  TempDir dir;
+  const auto scenario = dir.write("ell.json", std::string(kNetwork) + "}");
+  const auto queries = dir.write("q.json", kQueries);
+  const CommandResult r =
+      run_cellfly("plan '" + scenario.string() + "' --method " + method + " --queries '" + queries.string() + "' --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json doc = json::parse(r.out);
+  EXPECT_EQ(doc["method"], method);
+  EXPECT_EQ(doc["scenario"], "ell");
+  const json list = json::parse(kQueries);
+  ASSERT_EQ(doc["queries"].size(), list.size());
+  // The human summary on stderr: a header and one line per query.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), static_cast<long>(list.size()) + 1);
+  EXPECT_NE(r.err.find("query 4: "), std::string::npos);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    SCOPED_TRACE(i);
+    json got = doc["queries"][i];
+    EXPECT_EQ(got["start"], list[i]["start"]);
+    EXPECT_EQ(got["goal"], list[i]["goal"]);
+    got.erase("start");
+    got.erase("goal");
+    got["scenario"] = "ell";
+    expect_same_json(without_timing(got), without_timing(single_plan(dir, list[i], method)), "query");
+  }
+  EXPECT_TRUE(doc["queries"][0]["feasible"].get<bool>());
+  EXPECT_EQ(doc["queries"][3]["reason"], "disconnected");
+  EXPECT_EQ(doc["queries"][4]["reason"], "start-uncovered");
+}
+
+TEST(PlanQueries, GlobalAnswersEachQueryAsASinglePlanWould) { expect_each_equals_a_single_plan("global"); }
+TEST(PlanQueries, PaperPlansEachQuerySeparately) { expect_each_equals_a_single_plan("paper"); }
+
+TEST(PlanQueries, QueriesInsideTheScenario) {
+  TempDir dir;
+  const auto scenario = dir.write("ell.json", std::string(kNetwork) + ", \"queries\": " + kQueries + "}");
+  const CommandResult r = run_cellfly("plan '" + scenario.string() + "' --method global");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 6);
+  EXPECT_NE(r.out.find("queries: 5"), std::string::npos);
+  EXPECT_NE(r.out.find("query 0: (-300, 100) -> (1700, 1000)   feasible: yes"), std::string::npos);
+  EXPECT_NE(r.out.find("query 3: (0, 0) -> (5000, 5100)   feasible: no (disconnected)"), std::string::npos);
+}
+
+TEST(PlanQueries, BadQueriesFileExitsTwoWithOneLine) {
+  TempDir dir;
+  const auto scenario = dir.write("ell.json", std::string(kNetwork) + "}");
+  const auto out_json = dir.path() / "never.json";
+  const auto bad = dir.write("q.json", R"([{"start": [0, 0], "goal": [1, "x"]}])");
+  CommandResult r = run_cellfly("plan '" + scenario.string() + "' --method global --queries '" + bad.string() +
+                                "' --json '" + out_json.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "cellfly: error: " + bad.string() + ": queries[0].goal[1] must be a number, got string\n");
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_FALSE(std::filesystem::exists(out_json));
+
+  r = run_cellfly("plan '" + scenario.string() + "' --queries '" + (dir.path() / "none.json").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "cellfly: error: " + (dir.path() / "none.json").string() + ": no such file\n");
+}
+
+}  // namespace
+}  // namespace cellfly::test
