@@ -1,20 +1,24 @@
-// The global method at network scale: preprocessing and queries at L = 1,000 / 10,000 /
-// 100,000 on hexagonal layouts with holes (inter-site distance 600, 800, 1000 m) and uniform
-// ones, R = 500 m; and global against visibility side by side at L = 1,000.
-//   build/tests/bench/bench_global                              (everything, a few minutes)
-//   build/tests/bench/bench_global --benchmark_filter='Query/hex800'
-// Times are per preprocessing, per query or per plan; the CPU column is the one to read on a
-// shared machine. Counters: see each benchmark.
-#include <benchmark/benchmark.h>
+// The global method at network scale and against the other methods, side by side in one run.
+//   build/tests/bench/bench_global            (the figures of docs/global.md; about two minutes)
+//   build/tests/bench/bench_global --quick    (L <= 10,000 and fewer instances)
+// Prints Markdown tables. Times are CPU seconds of the process (CLOCK_PROCESS_CPUTIME_ID, one
+// thread), the measure to read on a shared machine. Every row runs in its own child process,
+// so its peak resident memory (getrusage ru_maxrss) is its own, and a method that runs away
+// is stopped by a time limit instead of stalling the run.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
-#include <fstream>
-#include <map>
-#include <memory>
+#include <functional>
 #include <numbers>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,8 +26,8 @@
 #include "cellfly/core/generators/instance_generator.hpp"
 #include "cellfly/core/generators/rng.hpp"
 #include "cellfly/core/global/global_network.hpp"
-#include "cellfly/core/global/global_planner.hpp"
-#include "cellfly/core/visibility/visibility_planner.hpp"
+#include "cellfly/core/planner_registry.hpp"
+#include "cellfly/core/scenario_error.hpp"
 
 namespace {
 
@@ -31,6 +35,62 @@ using namespace cellfly::core;
 
 constexpr std::uint64_t kNetworkSeed = 4;
 constexpr std::uint64_t kQuerySeed = 2024;
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// Runs `work` in a child process killed after `seconds`; its text, or nothing when it failed
+// or ran out of time.
+std::optional<std::string> in_child(const std::function<std::string()>& work, unsigned seconds) {
+  std::fflush(stdout);
+  int fd[2];
+  if (pipe(fd) != 0) return std::nullopt;
+  const pid_t pid = fork();
+  if (pid < 0) return std::nullopt;
+  if (pid == 0) {
+    close(fd[0]);
+    alarm(seconds);
+    std::string text;
+    try {
+      text = work();
+    } catch (const std::exception& e) {
+      text = std::string("error: ") + e.what();
+    }
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = write(fd[1], text.data() + done, text.size() - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    _exit(0);
+  }
+  close(fd[1]);
+  std::string text;
+  char buffer[4096];
+  for (ssize_t n; (n = read(fd[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return text;
+}
+
+std::string fixed(double x, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+std::string ratio(double x) { return fixed(x, x < 10.0 ? 1 : 0) + "x"; }
 
 // Hexagonal sites at inter-site distance isd (10% jitter, 5% missing), or uniform sites at 2
 // per km^2 (a box of L * 0.5 km^2); R = 500 m.
@@ -48,24 +108,10 @@ LayoutOptions layout(const std::string& name, std::size_t stations) {
   return o;
 }
 
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double vm_hwm_mb() {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return 0.0;
-}
-
 // Query pairs on one network, drawn like generate_instance's start and goal: covered points
 // (a random station, then a uniform point of its disk), the goal at least half the layout's
 // diagonal from the start when such a point is found in 64 tries.
-std::vector<std::pair<Vec2, Vec2>> query_pairs(const Scenario& sc, std::size_t count) {
+std::vector<Query> query_pairs(const Scenario& sc, std::size_t count) {
   Rng rng(kQuerySeed);
   auto covered = [&] {
     const auto i = std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(sc.stations.size())),
@@ -81,7 +127,7 @@ std::vector<std::pair<Vec2, Vec2>> query_pairs(const Scenario& sc, std::size_t c
     hi = hi.cwiseMax(s.position);
   }
   const double wanted = 0.5 * (hi - lo).norm();
-  std::vector<std::pair<Vec2, Vec2>> pairs;
+  std::vector<Query> pairs;
   while (pairs.size() < count) {
     const Vec2 s = covered();
     Vec2 t = covered();
@@ -89,147 +135,226 @@ std::vector<std::pair<Vec2, Vec2>> query_pairs(const Scenario& sc, std::size_t c
       const Vec2 c = covered();
       if ((c - s).norm() > (t - s).norm()) t = c;
     }
-    pairs.emplace_back(s, t);
+    pairs.push_back({s, t});
   }
   return pairs;
 }
 
-struct Network {
-  Scenario scenario;
-  std::unique_ptr<global::GlobalNetwork> net;
-  std::vector<std::pair<Vec2, Vec2>> pairs;
-};
-
-// One network at a time (the 100,000-station ones hold 50-150 MB each).
-const Network& network(const std::string& name, std::size_t stations) {
-  static std::pair<std::string, std::size_t> key;
-  static Network n;
-  if (!n.net || key != std::make_pair(name, stations)) {
-    key = {name, stations};
-    n.net.reset();
-    n.scenario = generate_instance(layout(name, stations), kNetworkSeed);
-    n.net = std::make_unique<global::GlobalNetwork>(n.scenario);
-    n.pairs = query_pairs(n.scenario, 200);
-  }
-  return n;
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
+  return v[std::min(k, v.size() - 1)];
 }
 
-// Building the network. Counters: power cells' portals, navigation-mesh cells, bytes held by
-// the preprocessed structures, and the process's peak resident memory so far.
-void BM_Preprocess(benchmark::State& state, std::string name) {
-  const auto stations = static_cast<std::size_t>(state.range(0));
+// One network: preprocessing, memory, and `count` queries on it.
+std::string scale_row(const std::string& name, std::size_t stations, std::size_t count) {
   const Scenario sc = generate_instance(layout(name, stations), kNetworkSeed);
-  std::size_t bytes = 0;
-  std::size_t mesh_cells = 0;
-  std::size_t portals = 0;
-  for (auto _ : state) {
-    const global::GlobalNetwork net(sc);
-    bytes = net.memory_bytes();
-    mesh_cells = net.mesh().cells.size();
-    portals = net.decomposition().portals.size();
-    benchmark::DoNotOptimize(bytes);
-  }
-  state.counters["structures_MB"] = static_cast<double>(bytes) / 1048576.0;
-  state.counters["mesh_cells"] = static_cast<double>(mesh_cells);
-  state.counters["portals"] = static_cast<double>(portals);
-  state.counters["peak_rss_MB"] = vm_hwm_mb();
-}
-
-// Queries on one preprocessed network, cycling through 200 pairs. Counters: the share that
-// are feasible and the share answered by the straight segment, mean search nodes, the mean
-// and the largest CPU time of a query (ms).
-void BM_Query(benchmark::State& state, std::string name) {
-  const Network& n = network(name, static_cast<std::size_t>(state.range(0)));
+  const std::vector<Query> pairs = query_pairs(sc, count);
+  const double rss_before = peak_rss_mb();
+  const double t0 = cpu_seconds();
+  const global::GlobalNetwork net(sc);
+  const double prep = cpu_seconds() - t0;
+  std::vector<double> ms;
   double feasible = 0.0;
   double straight = 0.0;
   double nodes = 0.0;
-  double worst = 0.0;
-  double total = 0.0;
-  double queries = 0.0;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const auto& [s, t] = n.pairs[i++ % n.pairs.size()];
-    global::QueryStats stats;
+  for (const Query& q : pairs) {
+    global::QueryStats st;
     const double c0 = cpu_seconds();
-    const PlanResult r = n.net->query(s, t, &stats);
-    const double dt = cpu_seconds() - c0;
-    benchmark::DoNotOptimize(r.length);
+    const PlanResult r = net.query(q.start, q.goal, &st);
+    ms.push_back(1e3 * (cpu_seconds() - c0));
     feasible += r.feasible() ? 1.0 : 0.0;
-    straight += stats.straight ? 1.0 : 0.0;
-    nodes += static_cast<double>(stats.nodes_generated);
-    worst = std::max(worst, dt);
-    total += dt;
-    queries += 1.0;
+    straight += st.straight ? 1.0 : 0.0;
+    nodes += static_cast<double>(st.nodes_generated);
   }
-  state.counters["feasible_pct"] = 100.0 * feasible / queries;
-  state.counters["straight_pct"] = 100.0 * straight / queries;
-  state.counters["nodes"] = nodes / queries;
-  state.counters["mean_ms"] = 1e3 * total / queries;
-  state.counters["max_ms"] = 1e3 * worst;
+  double mean = 0.0;
+  for (double m : ms) mean += m;
+  mean /= static_cast<double>(ms.size());
+  const double n = static_cast<double>(pairs.size());
+  std::ostringstream os;
+  os << "| " << name << " | " << stations << " | " << fixed(prep, 3) << " | "
+     << fixed(static_cast<double>(net.memory_bytes()) / 1048576.0, 1) << " | " << fixed(peak_rss_mb(), 1) << " ("
+     << fixed(rss_before, 1) << ") | " << fixed(mean, 3) << " | " << fixed(percentile(ms, 0.5), 3) << " | "
+     << fixed(percentile(ms, 0.95), 3) << " | " << fixed(percentile(ms, 1.0), 3) << " | " << fixed(ms.front(), 3) << " | "
+     << fixed(100.0 * feasible / n, 0) << " | " << fixed(100.0 * straight / n, 0) << " | " << fixed(nodes / n, 0)
+     << " |\n";
+  return os.str();
 }
 
-// global and visibility side by side on the same instances (L stations, generate_instance,
-// feasible and infeasible alike): one plan() each, preprocessing included for global.
-const std::vector<Scenario>& side_by_side(const std::string& name, std::size_t stations) {
-  static std::map<std::pair<std::string, std::size_t>, std::vector<Scenario>> cache;
-  auto& list = cache[{name, stations}];
-  for (std::uint64_t i = 0; list.size() < 8; ++i) list.push_back(generate_instance(layout(name, stations), instance_seed(kQuerySeed, i)));
-  return list;
-}
-
-template <typename MakePlanner>
-void plan_run(benchmark::State& state, const std::string& name, MakePlanner make) {
-  const auto& list = side_by_side(name, static_cast<std::size_t>(state.range(0)));
+struct Timed {
+  bool ok = false;        // planned (feasible or not) within its limits
+  bool feasible = false;
   double length = 0.0;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    auto planner = make();
-    const PlanResult r = planner.plan(list[i++ % list.size()]);
-    length += r.feasible() ? r.length : 0.0;
-  }
-  state.counters["length_sum_km"] = length / 1000.0;  // equal for both methods: same optima
+  double cpu = 0.0;       // seconds
+};
+
+// One plan in a child process: "ok feasible length cpu", or not ok (limit, time out).
+Timed timed_plan(const std::string& method, const Scenario& sc, unsigned seconds) {
+  const auto text = in_child(
+      [&] {
+        MethodOptions o;
+        o.quantisation = 8;
+        o.branch_and_bound = true;
+        auto planner = make_planner(method, o);
+        try {
+          (void)planner->plan(sc);  // warm-up: the process's first plan pays for page faults and lazy set-up
+          const double t0 = cpu_seconds();
+          const PlanResult r = planner->plan(sc);
+          const double dt = cpu_seconds() - t0;
+          char buf[128];
+          std::snprintf(buf, sizeof buf, "1 %d %.17g %.17g", r.feasible() ? 1 : 0, r.length, dt);
+          return std::string(buf);
+        } catch (const LimitError&) {
+          return std::string("0 0 0 0");
+        }
+      },
+      seconds);
+  Timed t;
+  if (!text) return t;
+  int ok = 0;
+  int feasible = 0;
+  if (std::sscanf(text->c_str(), "%d %d %lf %lf", &ok, &feasible, &t.length, &t.cpu) != 4) return t;
+  t.ok = ok != 0;
+  t.feasible = feasible != 0;
+  return t;
 }
 
-// global's query alone on the same instances, each network preprocessed beforehand: the
-// ratio to BM_PlanVisibility is what a many-query user gains.
-void BM_QueryGlobalSideBySide(benchmark::State& state, std::string name) {
-  const auto& list = side_by_side(name, static_cast<std::size_t>(state.range(0)));
-  std::vector<std::unique_ptr<global::GlobalNetwork>> nets;
-  for (const Scenario& sc : list) nets.push_back(std::make_unique<global::GlobalNetwork>(sc));
-  double length = 0.0;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % list.size();
-    const PlanResult r = nets[k]->query(list[k].start, list[k].goal);
-    length += r.feasible() ? r.length : 0.0;
+// global against visibility at L stations: one plan each per instance (global's includes its
+// preprocessing), and global's query alone on a network built beforehand.
+std::string versus_visibility_row(const std::string& name, std::size_t stations, std::size_t instances) {
+  double vis = 0.0;
+  double glob = 0.0;
+  double query = 0.0;
+  double worst = 0.0;
+  int feasible = 0;
+  int agree = 0;
+  for (std::size_t i = 0; i < instances; ++i) {
+    const Scenario sc = generate_instance(layout(name, stations), instance_seed(kQuerySeed, i));
+    const Timed v = timed_plan("visibility", sc, 600);
+    const Timed g = timed_plan("global", sc, 600);
+    const auto q = in_child(
+        [&] {
+          const global::GlobalNetwork net(sc);
+          (void)net.query(sc.start, sc.goal);  // warm-up
+          const double t0 = cpu_seconds();
+          const int reps = 20;
+          for (int k = 0; k < reps; ++k) (void)net.query(sc.start, sc.goal);
+          return std::to_string((cpu_seconds() - t0) / reps);
+        },
+        600);
+    vis += v.cpu;
+    glob += g.cpu;
+    query += q ? std::stod(*q) : 0.0;
+    agree += v.ok && g.ok && v.feasible == g.feasible ? 1 : 0;
+    if (v.feasible && g.feasible) {
+      ++feasible;
+      worst = std::max(worst, std::abs(g.length - v.length) / v.length);
+    }
   }
-  state.counters["length_sum_km"] = length / 1000.0;
+  const double n = static_cast<double>(instances);
+  std::ostringstream os;
+  char rel[32];
+  std::snprintf(rel, sizeof rel, "%.1e", worst);
+  os << "| " << name << " | " << stations << " | " << instances << " (" << feasible << ") | " << fixed(1e3 * vis / n, 1)
+     << " | " << fixed(1e3 * glob / n, 2) << " | " << fixed(1e3 * query / n, 3) << " | " << ratio(vis / glob)
+     << " | " << ratio(vis / query) << " | " << agree << "/" << instances << " | " << rel << " |\n";
+  return os.str();
 }
 
-void BM_PlanGlobal(benchmark::State& state, std::string name) {
-  plan_run(state, name, [] { return global::GlobalPlanner(); });
+// The seed's maps (L stations uniform in 3 km x 3 km, R = 500 m): global against visibility,
+// method2 at Q = 8 and the paper method with branch and bound, on the instances feasible for
+// global.
+std::string versus_baselines_row(std::size_t stations, std::size_t instances) {
+  const std::vector<std::string> methods{"global", "visibility", "method2", "paper"};
+  std::vector<double> cpu(methods.size(), 0.0);
+  std::vector<int> planned(methods.size(), 0);
+  std::vector<int> not_longer(methods.size(), 0);  // global's length <= the method's
+  std::vector<double> excess(methods.size(), 0.0);  // largest (method - global) / global
+  std::vector<double> mean_excess(methods.size(), 0.0);
+  int feasible = 0;
+  for (std::uint64_t i = 0; feasible < static_cast<int>(instances) && i < 20 * instances; ++i) {
+    LayoutOptions o;
+    o.layout = Layout::Uniform;
+    o.stations = stations;
+    const Scenario sc = generate_instance(o, instance_seed(kQuerySeed, i));
+    std::vector<Timed> t;
+    for (const std::string& m : methods) t.push_back(timed_plan(m, sc, 40));
+    if (!t[0].feasible) continue;
+    ++feasible;
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      if (!t[m].ok || !t[m].feasible) continue;
+      ++planned[m];
+      cpu[m] += t[m].cpu;
+      const double e = (t[m].length - t[0].length) / t[0].length;
+      excess[m] = std::max(excess[m], e);
+      mean_excess[m] += e;
+      not_longer[m] += t[0].length <= t[m].length * (1.0 + 1e-9) ? 1 : 0;
+    }
+  }
+  std::ostringstream os;
+  auto ms = [&](std::size_t m) { return planned[m] ? 1e3 * cpu[m] / planned[m] : 0.0; };
+  auto pct = [&](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2g %%", 100.0 * x);
+    return std::string(buf);
+  };
+  os << "| " << stations << " | " << feasible;
+  for (std::size_t m = 0; m < methods.size(); ++m) os << " | " << fixed(ms(m), 3) << (planned[m] < feasible ? " (" + std::to_string(planned[m]) + " planned)" : "");
+  for (std::size_t m = 1; m < methods.size(); ++m) os << " | " << ratio(ms(m) / ms(0));
+  for (std::size_t m = 2; m < methods.size(); ++m) {
+    os << " | " << (planned[m] ? pct(mean_excess[m] / planned[m]) : "-") << " / " << pct(excess[m]);
+  }
+  os << " | " << not_longer[1] << ", " << not_longer[2] << ", " << not_longer[3] << " of " << planned[1] << ", "
+     << planned[2] << ", " << planned[3] << " |\n";
+  return os.str();
 }
-void BM_PlanVisibility(benchmark::State& state, std::string name) {
-  plan_run(state, name, [] { return visibility::VisibilityPlanner(); });
+
+void print_or_fail(const std::optional<std::string>& row, const std::string& what) {
+  std::fputs(row ? row->c_str() : ("| " + what + " | failed or out of time |\n").c_str(), stdout);
+  std::fflush(stdout);
 }
 
 }  // namespace
 
-#define CELLFLY_SIDE_BY_SIDE(tag)                                                                      \
-  BENCHMARK_CAPTURE(BM_PlanVisibility, tag, #tag)->Arg(1000)->Iterations(16)->Unit(benchmark::kMillisecond); \
-  BENCHMARK_CAPTURE(BM_PlanGlobal, tag, #tag)->Arg(1000)->Iterations(16)->Unit(benchmark::kMillisecond);     \
-  BENCHMARK_CAPTURE(BM_QueryGlobalSideBySide, tag, #tag)->Arg(1000)->Iterations(800)->Unit(benchmark::kMicrosecond);
-CELLFLY_SIDE_BY_SIDE(hex800)
-CELLFLY_SIDE_BY_SIDE(hex1000)
-CELLFLY_SIDE_BY_SIDE(uniform)
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1000, 10000}
+                                               : std::vector<std::size_t>{1000, 10000, 100000};
+  const std::size_t queries = quick ? 50 : 200;
 
-#define CELLFLY_LAYOUT_BENCHMARKS(tag)                                                          \
-  BENCHMARK_CAPTURE(BM_Preprocess, tag, #tag)->Arg(1000)->Arg(10000)->Arg(100000)->Iterations(3) \
-      ->Unit(benchmark::kMillisecond);                                                          \
-  BENCHMARK_CAPTURE(BM_Query, tag, #tag)->Arg(1000)->Arg(10000)->Arg(100000)->Iterations(200)    \
-      ->Unit(benchmark::kMillisecond);
-CELLFLY_LAYOUT_BENCHMARKS(hex600)
-CELLFLY_LAYOUT_BENCHMARKS(hex800)
-CELLFLY_LAYOUT_BENCHMARKS(hex1000)
-CELLFLY_LAYOUT_BENCHMARKS(uniform)
-BENCHMARK_MAIN();
+  std::printf("## global at network scale\n\n");
+  std::printf("Preprocessing (CPU s), bytes held by the preprocessed structures, the row's peak resident\n"
+              "memory (before preprocessing in parentheses), and %zu queries on the network (CPU ms; first:\n"
+              "the network's first query, which also sets up the per-thread search storage).\n\n",
+              queries);
+  std::printf("| layout | L | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string name : {"hex600", "hex800", "hex1000", "uniform"}) {
+    for (std::size_t l : sizes) {
+      print_or_fail(in_child([&] { return scale_row(name, l, queries); }, 600), name + " | " + std::to_string(l));
+    }
+  }
+
+  const std::size_t instances = quick ? 3 : 8;
+  std::printf("\n## global against visibility at L = 1,000\n\n");
+  std::printf("Mean CPU ms per instance: one plan each (global's includes its preprocessing; each after\n"
+              "one untimed warm-up plan), and global's query alone on the network built beforehand. Ratios are visibility / global. Agree: same\n"
+              "status; length: the largest relative difference where both are feasible.\n\n");
+  std::printf("| layout | L | instances (feasible) | visibility ms | global plan ms | global query ms | plan ratio | query ratio | agree | length |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string name : {"hex800", "hex1000", "uniform"}) {
+    print_or_fail(versus_visibility_row(name, 1000, instances), name);
+  }
+
+  const std::size_t seed_instances = quick ? 4 : 12;
+  std::printf("\n## global against the seed's methods (L uniform stations in 3 km x 3 km, R = 500 m)\n\n");
+  std::printf("Instances feasible for global; mean CPU ms per plan (preprocessing included, after one\n"
+              "untimed warm-up plan of the same instance) of global, visibility, method2 (Q = 8) and\n"
+              "paper (branch and bound), each instance and method limited to 40 s; time\n"
+              "ratios to global; length above global's (mean / largest); and on how many instances\n"
+              "global's length is at most visibility's, method2's, paper's (within 1e-9 relative).\n\n");
+  std::printf("| L | instances | global ms | visibility ms | method2 ms | paper ms | visibility / global | method2 / global | paper / global | method2 above | paper above | global not longer |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (std::size_t l : {10, 20, 30}) print_or_fail(versus_baselines_row(l, seed_instances), std::to_string(l));
+  return 0;
+}
