@@ -23,8 +23,8 @@ const char* kQueries = R"([{"start": [-300, 100], "goal": [1700, 1000]},
   {"start": [0, 0], "goal": [5000, 5100]},
   {"start": [3000, 3000], "goal": [0, 0]}])";
 
-// Equal JSON values, numbers to 1e-9 relative (a search may break ties between equally long
-// paths differently, which moves a handover point by an ulp).
+// Equal JSON values, numbers to 1e-9 relative (the comparison is between processes; the test
+// is about the plans, not the last bits of a double's decimal text).
 void expect_same_json(const json& a, const json& b, const std::string& at) {
   if (a.is_number() && b.is_number()) {
     const double x = a.get<double>();

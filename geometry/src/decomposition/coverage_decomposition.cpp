@@ -214,17 +214,32 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
     return rt.is_infinite(f) ? EdgeEnd{} : face_end[static_cast<std::size_t>(f->info().index)];
   };
 
+  // Edges in a canonical order and direction (lower station first). CGAL reports each edge
+  // from the face of lower address, so its own order and direction depend on the memory
+  // layout, and with them the portals' numbering and the last bits of their ends.
+  auto stations_of = [](const Regular::Edge& e) {
+    return std::make_pair(e.first->vertex(Regular::ccw(e.second))->info(), e.first->vertex(Regular::cw(e.second))->info());
+  };
+  std::vector<Regular::Edge> edges(rt.finite_edges().begin(), rt.finite_edges().end());
+  std::sort(edges.begin(), edges.end(), [&](const Regular::Edge& x, const Regular::Edge& y) {
+    const auto [xa, xb] = stations_of(x);
+    const auto [ya, yb] = stations_of(y);
+    return std::make_pair(std::min(xa, xb), std::max(xa, xb)) < std::make_pair(std::min(ya, yb), std::max(ya, yb));
+  });
   out.portals.reserve(3 * sites.size());
-  for (const Regular::Edge& e : rt.finite_edges()) {
+  for (const Regular::Edge& e : edges) {
     const Regular::Face_handle f = e.first;
     const int i = e.second;
-    const int a = f->vertex(Regular::ccw(i))->info();
-    const int b = f->vertex(Regular::cw(i))->info();
+    auto [a, b] = stations_of(e);
     EdgeEnd left_end;
     EdgeEnd right_end;
     if (rt.dimension() == 2) {
       left_end = end_of(f);
       right_end = end_of(f->neighbor(i));
+    }
+    if (a > b) {  // the same edge directed b -> a: its left and right swap
+      std::swap(a, b);
+      std::swap(left_end, right_end);
     }
     Portal p;
     if (!make_portal(disks, a, b, right_end, left_end, p)) continue;

@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <vector>
 
 #include "cellfly/core/generators/instance_generator.hpp"
@@ -34,19 +33,17 @@ Scenario network() {
   return generate_instance(o, 11);
 }
 
-// Equal up to rounding: a query's search may break ties between equally long paths through
-// the same corners differently, which moves a handover point by an ulp.
+// Identical: the network is built the same way each time (tests/geometry/
+// decomposition_determinism_test.cpp) and a query does not depend on earlier ones.
 void expect_same(const PlanResult& a, const PlanResult& b) {
   EXPECT_EQ(a.status, b.status);
   if (!a.feasible()) return;
-  const double tol = 1e-9 * std::max(1.0, a.length);
-  EXPECT_NEAR(a.length, b.length, tol);
+  EXPECT_EQ(a.length, b.length);
   EXPECT_EQ(a.sequence, b.sequence);
-  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
-  for (std::size_t k = 0; k < a.waypoints.size(); ++k) EXPECT_LE((a.waypoints[k] - b.waypoints[k]).norm(), tol);
+  EXPECT_EQ(a.waypoints, b.waypoints);
   ASSERT_EQ(a.handovers.size(), b.handovers.size());
   for (std::size_t k = 0; k < a.handovers.size(); ++k) {
-    EXPECT_LE((a.handovers[k].point - b.handovers[k].point).norm(), tol);
+    EXPECT_EQ(a.handovers[k].point, b.handovers[k].point);
     EXPECT_EQ(a.handovers[k].kind, b.handovers[k].kind);
   }
 }
