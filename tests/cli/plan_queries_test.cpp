@@ -107,6 +107,24 @@ TEST(PlanQueries, QueriesInsideTheScenario) {
   EXPECT_NE(r.out.find("query 3: (0, 0) -> (5000, 5100)   feasible: no (disconnected)"), std::string::npos);
 }
 
+TEST(PlanQueries, SvgDrawsEveryFeasibleQuery) {
+  TempDir dir;
+  const auto scenario = dir.write("ell.json", std::string(kNetwork) + "}");
+  const auto queries = dir.write("q.json", R"([{"start": [-300, 100], "goal": [1700, 1000]},
+    {"start": [1600, 900], "goal": [0, -200]}, {"start": [0, 0], "goal": [5000, 5100]}])");
+  const auto svg = dir.path() / "q.svg";
+  const CommandResult r = run_cellfly("plan '" + scenario.string() + "' --method global --queries '" +
+                                      queries.string() + "' --svg '" + svg.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = read_file(svg);
+  std::size_t lines = 0;
+  for (auto at = text.find("<polyline"); at != std::string::npos; at = text.find("<polyline", at + 1)) ++lines;
+  EXPECT_EQ(lines, 2u);  // the two feasible queries; the third is disconnected
+  EXPECT_NE(text.find("query 0"), std::string::npos);
+  EXPECT_NE(text.find("query 1"), std::string::npos);
+  EXPECT_EQ(text.find("query 2"), std::string::npos);
+}
+
 TEST(PlanQueries, BadQueriesFileExitsTwoWithOneLine) {
   TempDir dir;
   const auto scenario = dir.write("ell.json", std::string(kNetwork) + "}");

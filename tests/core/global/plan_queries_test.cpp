@@ -79,7 +79,9 @@ TEST(PlanQueries, VisibilityDefaultAgreesWithGlobal) {
   for (std::size_t i = 0; i < queries.size(); ++i) {
     SCOPED_TRACE(i);
     EXPECT_EQ(exact[i].status, fast[i].status);
-    if (exact[i].feasible()) EXPECT_NEAR(exact[i].length, fast[i].length, 1e-9 * exact[i].length);
+    if (exact[i].feasible()) {
+      EXPECT_NEAR(exact[i].length, fast[i].length, 1e-9 * exact[i].length);
+    }
   }
 }
 
