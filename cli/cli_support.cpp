@@ -37,6 +37,8 @@ void PlanOptionSet::add_to(CLI::App& cmd) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd.add_flag("--no-bound", no_bound, "paper: enumerate every sequence (no branch and bound)");
+  cmd.add_flag("--no-optimum-floor", no_optimum_floor,
+               "paper: branch and bound on the prefix bounds alone (no union-optimum floor or seeded incumbent)");
   cmd.add_option("--max-sequences", options.max_sequences, "paper: cap on candidate sequences evaluated")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -48,6 +50,7 @@ void PlanOptionSet::add_to(CLI::App& cmd) {
 core::MethodOptions PlanOptionSet::resolved() const {
   core::MethodOptions o = options;
   o.branch_and_bound = !no_bound;
+  o.optimum_floor = !no_optimum_floor;
   return o;
 }
 

@@ -47,6 +47,7 @@ struct PlanOptionSet {
   std::string method = "paper";
   core::MethodOptions options;
   bool no_bound = false;
+  bool no_optimum_floor = false;
   void add_to(CLI::App& cmd);
   [[nodiscard]] core::MethodOptions resolved() const;
 };

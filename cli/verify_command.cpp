@@ -22,10 +22,7 @@ struct VerifyArgs {
 void run_verify(const VerifyArgs& a) {
   const core::Scenario sc = core::load_scenario(a.scenario);
   const core::MethodOptions o = a.plan.resolved();
-  core::paper::SequenceSearchOptions search;
-  search.branch_and_bound = o.branch_and_bound;
-  search.max_sequences = o.max_sequences;
-  search.iteration = {o.tolerance, o.max_iterations};
+  const core::paper::SequenceSearchOptions search = core::paper_search_options(o);
   verify::VerifyOptions options;
   options.max_sequences = a.sequences;
   const verify::VerificationReport report = verify::verify_scenario(sc, search, options);

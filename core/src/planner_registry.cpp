@@ -20,15 +20,18 @@ std::vector<MethodInfo> method_list() {
   };
 }
 
+paper::SequenceSearchOptions paper_search_options(const MethodOptions& o) {
+  paper::SequenceSearchOptions s;
+  s.branch_and_bound = o.branch_and_bound;
+  s.optimum_floor = o.optimum_floor;
+  s.max_sequences = o.max_sequences;
+  s.max_expansions = o.max_expansions;
+  s.iteration = {o.tolerance, o.max_iterations};
+  return s;
+}
+
 std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions& o) {
-  if (name == "paper") {
-    paper::SequenceSearchOptions s;
-    s.branch_and_bound = o.branch_and_bound;
-    s.max_sequences = o.max_sequences;
-    s.max_expansions = o.max_expansions;
-    s.iteration = {o.tolerance, o.max_iterations};
-    return std::make_unique<paper::PaperPlanner>(s);
-  }
+  if (name == "paper") return std::make_unique<paper::PaperPlanner>(paper_search_options(o));
   if (name == "visibility") return std::make_unique<visibility::VisibilityPlanner>();
   if (name == "method1") return std::make_unique<baselines::Method1Planner>();
   if (name == "method2") {

@@ -30,7 +30,7 @@ bool feasible(const core::Scenario& sc) { return core::AssociationGraph(sc).feas
 
 // One pass over 64 seeded feasible instances per L: the distribution of plan times (the mean
 // alone hides the heavy tail of dense layouts, where many sequences tie).
-void plan_pool(benchmark::State& state, core::Layout layout) {
+void plan_pool(benchmark::State& state, core::Layout layout, const core::paper::SequenceSearchOptions& options = {}) {
   const auto pool = bench::paper_instances(static_cast<std::size_t>(state.range(0)), 64, feasible, layout);
   std::vector<double> ms;
   double sequences = 0.0;
@@ -38,7 +38,7 @@ void plan_pool(benchmark::State& state, core::Layout layout) {
   for (auto _ : state) {
     ms.clear();
     for (const core::Scenario& sc : pool) {
-      core::paper::PaperPlanner planner;
+      core::paper::PaperPlanner planner(options);
       const auto t0 = std::chrono::steady_clock::now();
       try {
         const auto r = planner.plan(sc);
@@ -61,7 +61,16 @@ void plan_pool(benchmark::State& state, core::Layout layout) {
 
 void BM_PaperPlanUniform(benchmark::State& state) { plan_pool(state, core::Layout::Uniform); }
 void BM_PaperPlanHex(benchmark::State& state) { plan_pool(state, core::Layout::Hex); }
+// The same pools without the union-optimum floor (prefix bounds alone), capped at 200,000
+// partial sequences per plan so that the tail shows as limit_hits instead of minutes.
+void BM_PaperPlanUniformNoFloor(benchmark::State& state) {
+  core::paper::SequenceSearchOptions o;
+  o.optimum_floor = false;
+  o.max_expansions = 200000;
+  plan_pool(state, core::Layout::Uniform, o);
+}
 BENCHMARK(BM_PaperPlanUniform)->DenseRange(10, 30, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperPlanUniformNoFloor)->DenseRange(10, 30, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperPlanHex)->DenseRange(10, 30, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

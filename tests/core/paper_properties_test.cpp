@@ -89,6 +89,28 @@ RC_GTEST_PROP(PaperProperties, BranchAndBoundEqualsExhaustiveEnumeration, ()) {
   RC_ASSERT(a.stats.sequences_evaluated <= b.stats.sequences_evaluated);
 }
 
+// The union-optimum floor and its seeded incumbents change which partial sequences are
+// expanded, never the answer; and the answer is never below the union's optimum.
+RC_GTEST_PROP(PaperProperties, OptimumFloorKeepsTheAnswer, ()) {
+  const auto stations = *rc::gen::inRange<std::size_t>(1, 15);
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1ULL << 62);
+  const bool hex = *rc::gen::arbitrary<bool>();
+  const Scenario sc = random_instance(stations, seed, hex);
+  paper::SequenceSearchOptions with_floor;
+  paper::SequenceSearchOptions without_floor;
+  without_floor.optimum_floor = false;
+  paper::PaperPlanner floored(with_floor);
+  paper::PaperPlanner plain(without_floor);
+  const PlanResult a = floored.plan(sc);
+  const PlanResult b = plain.plan(sc);
+  RC_ASSERT(a.status == b.status);
+  RC_CLASSIFY(a.feasible(), "feasible");
+  if (!a.feasible()) return;
+  RC_ASSERT(std::abs(a.length - b.length) <= 1e-9 * b.length);
+  RC_ASSERT(floored.last_search().floor > 0.0);
+  RC_ASSERT(floored.last_search().floor <= a.length);
+}
+
 RC_GTEST_PROP(PaperProperties, AssociationGraphMatchesAllPairs, ()) {
   const auto stations = *rc::gen::inRange<std::size_t>(1, 40);
   const Scenario sc = random_instance(stations, *rc::gen::inRange<std::uint64_t>(0, 1ULL << 62), *rc::gen::arbitrary<bool>());

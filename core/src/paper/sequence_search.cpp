@@ -8,10 +8,12 @@
 #include <string>
 
 #include "cellfly/core/paper/prefix_bound.hpp"
+#include "cellfly/core/path_cover.hpp"
 #include "cellfly/core/scenario_error.hpp"
 #include "cellfly/core/sequence_exact/bend_point_graph.hpp"
 #include "cellfly/core/sequence_exact/dual_bound.hpp"
 #include "cellfly/core/sequence_problem.hpp"
+#include "cellfly/core/visibility/visibility_planner.hpp"
 #include "cellfly/geometry/lens.hpp"
 
 namespace cellfly::core::paper {
@@ -52,6 +54,7 @@ class Search {
 
   SequenceSearchResult run() {
     if (options_.branch_and_bound) {
+      if (options_.optimum_floor) seed_with_union_optimum();
       best_first();
     } else {
       for (int s : graph_.start_stations()) depth_first(s);
@@ -87,6 +90,44 @@ class Search {
     }
   }
 
+  // The union's shortest path is no longer than any sequence's path (the visibility method
+  // works on the disks enlarged by the membership slack, so it errs low, never high; the
+  // factor covers the rounding of its sum). Its own association sequences, evaluated by the
+  // paper's iteration, are the first incumbents: when the iteration reaches the optimum on it,
+  // every partial sequence is pruned at once.
+  void seed_with_union_optimum() {
+    PlanResult optimum;
+    try {
+      optimum = visibility::VisibilityPlanner().plan(sc_);
+    } catch (const LimitError&) {
+      return;
+    }
+    if (!optimum.feasible()) return;
+    result_.floor = optimum.length * (1.0 - 1e-12);
+    // Two sequences of that path: the nearest-station one, and the fewest stations covering it
+    // (the iteration stalls less often without redundant stations).
+    const std::vector<int> fewest = fewest_stations_along(sc_, optimum.waypoints);
+    if (is_candidate(fewest)) evaluate(fewest);
+    if (optimum.sequence != fewest && is_candidate(optimum.sequence)) evaluate(optimum.sequence);
+  }
+
+  [[nodiscard]] bool is_candidate(const std::vector<int>& sequence) const {
+    if (sequence.empty()) return false;
+    const auto& starts = graph_.start_stations();
+    if (std::find(starts.begin(), starts.end(), sequence.front()) == starts.end()) return false;
+    if (!graph_.covers_goal(sequence.back())) return false;
+    std::vector<char> used(sc_.stations.size(), 0);
+    for (std::size_t n = 0; n < sequence.size(); ++n) {
+      const int b = sequence[n];
+      if (b < 0 || static_cast<std::size_t>(b) >= used.size() || used[static_cast<std::size_t>(b)]) return false;
+      used[static_cast<std::size_t>(b)] = 1;
+      if (n == 0) continue;
+      const auto& next = graph_.neighbours(sequence[n - 1]);
+      if (std::find(next.begin(), next.end(), b) == next.end()) return false;
+    }
+    return true;
+  }
+
   void count_expansion() {
     if (++result_.expansions > static_cast<long>(options_.max_expansions)) {
       throw LimitError("paper: more than " + std::to_string(options_.max_expansions) +
@@ -105,7 +146,7 @@ class Search {
     towards.goal = geometry::clamp_into(prefix.disks.back(), sc_.goal);
     AlternatingResult r = alternate_handovers(towards, kPrefixIteration, warm);
     r.points.pop_back();
-    node->bound = prefix_lower_bound(prefix, r.points);
+    node->bound = std::max(prefix_lower_bound(prefix, r.points), result_.floor);
     node->handovers.assign(r.points.begin() + 1, r.points.end());
     if (!cannot_beat_best(node->bound)) node->bound = std::max(node->bound, exact_prefix_bound(prefix));
     node->rank = static_cast<long>(std::floor(node->bound / rank_quantum_));

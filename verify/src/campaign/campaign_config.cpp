@@ -89,6 +89,7 @@ json to_json(const CampaignConfig& c) {
        {{"tolerance", m.tolerance},
         {"max_iterations", m.max_iterations},
         {"branch_and_bound", m.branch_and_bound},
+        {"optimum_floor", m.optimum_floor},
         {"max_sequences", m.max_sequences},
         {"max_expansions", m.max_expansions},
         {"quantisation", m.quantisation}}},
@@ -185,13 +186,18 @@ CampaignConfig campaign_config_from_json(const json& doc, const std::string& sou
   if (doc.contains("method_options")) {
     const json& m = doc["method_options"];
     r.only(m, "\"method_options\"",
-           {"tolerance", "max_iterations", "branch_and_bound", "max_sequences", "max_expansions", "quantisation"});
+           {"tolerance", "max_iterations", "branch_and_bound", "optimum_floor", "max_sequences", "max_expansions",
+            "quantisation"});
     core::MethodOptions& o = c.method_options;
     r.number(m, "tolerance", o.tolerance);
     r.integer(m, "max_iterations", o.max_iterations);
     if (m.contains("branch_and_bound")) {
       if (!m["branch_and_bound"].is_boolean()) r.fail("\"branch_and_bound\" must be true or false");
       o.branch_and_bound = m["branch_and_bound"].get<bool>();
+    }
+    if (m.contains("optimum_floor")) {
+      if (!m["optimum_floor"].is_boolean()) r.fail("\"optimum_floor\" must be true or false");
+      o.optimum_floor = m["optimum_floor"].get<bool>();
     }
     r.unsigned_number(m, "max_sequences", o.max_sequences);
     r.unsigned_number(m, "max_expansions", o.max_expansions);

@@ -17,11 +17,7 @@ MethodRunners MethodRunners::standard(const core::MethodOptions& options) {
   // "nlp": the exact optimum of the sequence the paper method chose; its certified gap is the
   // paper method's proved relative gap on that sequence (planner length - dual bound).
   runners.add("nlp", [options](const core::Scenario& sc) {
-    core::paper::SequenceSearchOptions search;
-    search.branch_and_bound = options.branch_and_bound;
-    search.max_sequences = options.max_sequences;
-    search.max_expansions = options.max_expansions;
-    search.iteration = {options.tolerance, options.max_iterations};
+    const core::paper::SequenceSearchOptions search = core::paper_search_options(options);
     VerifyOptions verify_options;
     verify_options.max_sequences = 1;
     const VerificationReport report = verify_scenario(sc, search, verify_options);

@@ -13,6 +13,10 @@ struct SequenceSearchOptions {
   std::size_t max_sequences = 200000;   ///< cap on complete sequences evaluated
   std::size_t max_expansions = 2000000; ///< cap on partial sequences generated
   AlternatingOptions iteration;
+  /// Bound every partial sequence below by the exact shortest path in the union (the
+  /// visibility method) and evaluate that path's own association sequence first: no sequence
+  /// is shorter than the union's optimum, so the search stops once the incumbent reaches it.
+  bool optimum_floor = true;
 };
 
 struct EvaluatedSequence {
@@ -30,6 +34,7 @@ struct SequenceSearchResult {
   long pruned = 0;                           ///< partial sequences dropped by the bound
   long expansions = 0;
   long total_iterations = 0;
+  double floor = 0.0;  ///< the proved lower bound on every sequence (0 without optimum_floor)
 };
 
 /// Candidate association sequences (simple U0 -> UF paths of the graph), each optimised by
