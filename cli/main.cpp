@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cellfly/core/io/atomic_file.hpp"
 #include "cellfly/core/scenario_error.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
     std::cerr << "cellfly: error: " << e.what() << '\n';
     return cellfly::cli::kExitBadInput;
   } catch (const cellfly::cli::UsageError& e) {
+    std::cerr << "cellfly: error: " << e.what() << '\n';
+    return cellfly::cli::kExitBadInput;
+  } catch (const cellfly::core::OutputError& e) {
     std::cerr << "cellfly: error: " << e.what() << '\n';
     return cellfly::cli::kExitBadInput;
   } catch (const std::invalid_argument& e) {

@@ -132,6 +132,20 @@ TEST(CliBadInput, Directory) {
   fs::remove_all(dir);
 }
 
+// An output path under a regular file can be neither created nor written, even by root.
+TEST(CliBadInput, UnwritableOutputIsBadInput) {
+  const fs::path dir = test_dir();
+  const fs::path file = dir / "ok.json";
+  std::ofstream(file) << kValid;
+  for (const std::string option : {"--json", "--svg"}) {
+    const fs::path out = file / "plan.out";
+    const CommandRun r = run_cellfly(dir, "plan " + file.string() + " " + option + " " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << option;
+    EXPECT_EQ(r.err, "cellfly: error: " + out.string() + ": cannot be written\n") << option;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(CliBadInput, UnknownMethod) {
   const fs::path dir = test_dir();
   const fs::path file = dir / "ok.json";

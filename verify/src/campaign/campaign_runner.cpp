@@ -223,7 +223,7 @@ CampaignOutcome run_campaign(const CampaignConfig& c, const fs::path& out, const
   }
 
   std::ofstream journal(results, std::ios::app | std::ios::binary);
-  if (!journal) throw std::runtime_error(results.string() + ": cannot be written");
+  if (!journal) throw core::OutputError(results.string() + ": cannot be written");
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   const auto started = std::chrono::steady_clock::now();
