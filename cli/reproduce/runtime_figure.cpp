@@ -12,8 +12,8 @@ namespace cellfly::cli::reproduce {
 // grows with L (constant station density: 20 stations per 3 km x 3 km).
 FigureOutput runtime_figure(const Context& ctx) {
   const std::vector<std::size_t> ls = ctx.quick ? std::vector<std::size_t>{5, 10, 20}
-                                                : std::vector<std::size_t>{5, 10, 20, 40, 80};
-  const std::size_t per_l = ctx.quick ? 1 : 5;
+                                                : std::vector<std::size_t>{5, 10, 20, 40, 80, 160, 320, 640, 1280};
+  const std::size_t per_l = ctx.quick ? 1 : 9;
   verify::ChartOptions options;
   options.title = "Runtime vs number of stations L";
   options.x_label = "L (stations)";
