@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "cellfly/core/sequence_exact/dual_ascent.hpp"
 #include "cellfly/geometry/lens.hpp"
 
 namespace cellfly::verify {
@@ -121,34 +122,13 @@ DualBound dual_bound_from_path(const SequenceProblem& problem, const std::vector
   const double initial = best.lower_bound;
   if (options.repair_all_legs) std::fill(free.begin(), free.end(), 1);
   const bool any_free = std::any_of(free.begin(), free.end(), [](char f) { return f != 0; });
-
-  DualBound current = best;
-  for (int step = 0; any_free && step < options.repair_steps; ++step) {
-    const double gap = upper - current.lower_bound;
-    if (gap <= 1e-13 * std::max(1.0, upper)) break;
-    // A supergradient of LB in y_n is w_n - w_{n-1}, the n-th leg of the minimisers' path.
-    std::vector<Vec2> g(n_legs);
-    double g2 = 0.0;
-    for (std::size_t n = 0; n < n_legs; ++n) {
-      const Vec2 from = n == 0 ? problem.start : current.minimisers[n - 1];
-      const Vec2 to = n + 1 == n_legs ? problem.goal : current.minimisers[n];
-      g[n] = free[n] ? Vec2(to - from) : Vec2(0.0, 0.0);
-      g2 += g[n].squaredNorm();
-    }
-    if (g2 <= 0.0) break;  // the free y are optimal for these minimisers
-    const double alpha = gap / g2;
-    std::vector<Vec2> next = current.y;
-    for (std::size_t n = 0; n < n_legs; ++n) {
-      if (free[n]) next[n] = into_unit_ball(next[n] + alpha * g[n]);
-    }
-    current = evaluate(problem, next);
-    best.repair_steps = step + 1;
-    if (current.lower_bound > best.lower_bound) {
-      const int steps = best.repair_steps;
-      best = current;
-      best.repair_steps = steps;
-      best.free_legs = free_count;
-    }
+  if (any_free && options.repair_steps > 0) {
+    const core::sequence_exact::DualAscent ascent =
+        core::sequence_exact::ascend_dual_bound(problem, best.y, upper, options.repair_steps, free);
+    DualBound repaired = evaluate(problem, ascent.y);
+    if (repaired.lower_bound > best.lower_bound) best = std::move(repaired);
+    best.repair_steps = ascent.steps;
+    best.free_legs = free_count;
   }
   best.initial_bound = initial;
   return best;
