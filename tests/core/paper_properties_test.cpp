@@ -71,44 +71,47 @@ RC_GTEST_PROP(PaperProperties, PathIsValidAndNeverBelowStraightLine, ()) {
   RC_ASSERT(std::abs(r.length - polyline_length(r.waypoints)) <= 1e-9 * std::max(1.0, r.length));
 }
 
+struct TwoPlans {
+  PlanResult a;
+  PlanResult b;
+  paper::SequenceSearchResult search_a;
+};
+
+// The same scenario planned with two option sets; their status must agree, and when
+// feasible, their lengths to 1e-9 relative.
+TwoPlans plan_twice_and_compare(const Scenario& sc, const paper::SequenceSearchOptions& a,
+                                const paper::SequenceSearchOptions& b) {
+  paper::PaperPlanner first(a);
+  paper::PaperPlanner second(b);
+  TwoPlans r{first.plan(sc), second.plan(sc), {}};
+  r.search_a = first.last_search();
+  RC_ASSERT(r.a.status == r.b.status);
+  RC_CLASSIFY(r.a.feasible(), "feasible");
+  if (r.a.feasible()) RC_ASSERT(std::abs(r.a.length - r.b.length) <= 1e-9 * r.b.length);
+  return r;
+}
+
 RC_GTEST_PROP(PaperProperties, BranchAndBoundEqualsExhaustiveEnumeration, ()) {
   const auto stations = *rc::gen::inRange<std::size_t>(1, 11);
   const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1ULL << 62);
-  const Scenario sc = random_instance(stations, seed, false);
-  paper::SequenceSearchOptions bounded;
   paper::SequenceSearchOptions exhaustive;
   exhaustive.branch_and_bound = false;
-  paper::PaperPlanner with_bound(bounded);
-  paper::PaperPlanner without_bound(exhaustive);
-  const PlanResult a = with_bound.plan(sc);
-  const PlanResult b = without_bound.plan(sc);
-  RC_ASSERT(a.status == b.status);
-  RC_CLASSIFY(a.feasible(), "feasible");
-  if (!a.feasible()) return;
-  RC_ASSERT(std::abs(a.length - b.length) <= 1e-9 * b.length);
-  RC_ASSERT(a.stats.sequences_evaluated <= b.stats.sequences_evaluated);
+  const TwoPlans r = plan_twice_and_compare(random_instance(stations, seed, false), {}, exhaustive);
+  RC_ASSERT(r.a.stats.sequences_evaluated <= r.b.stats.sequences_evaluated);
 }
 
 // The union-optimum floor and its seeded incumbents change which partial sequences are
-// expanded, never the answer; and the answer is never below the union's optimum.
+// expanded, never the answer; and the floor is never above the answer.
 RC_GTEST_PROP(PaperProperties, OptimumFloorKeepsTheAnswer, ()) {
   const auto stations = *rc::gen::inRange<std::size_t>(1, 15);
   const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1ULL << 62);
   const bool hex = *rc::gen::arbitrary<bool>();
-  const Scenario sc = random_instance(stations, seed, hex);
-  paper::SequenceSearchOptions with_floor;
   paper::SequenceSearchOptions without_floor;
   without_floor.optimum_floor = false;
-  paper::PaperPlanner floored(with_floor);
-  paper::PaperPlanner plain(without_floor);
-  const PlanResult a = floored.plan(sc);
-  const PlanResult b = plain.plan(sc);
-  RC_ASSERT(a.status == b.status);
-  RC_CLASSIFY(a.feasible(), "feasible");
-  if (!a.feasible()) return;
-  RC_ASSERT(std::abs(a.length - b.length) <= 1e-9 * b.length);
-  RC_ASSERT(floored.last_search().floor > 0.0);
-  RC_ASSERT(floored.last_search().floor <= a.length);
+  const TwoPlans r = plan_twice_and_compare(random_instance(stations, seed, hex), {}, without_floor);
+  if (!r.a.feasible()) return;
+  RC_ASSERT(r.search_a.floor > 0.0);
+  RC_ASSERT(r.search_a.floor <= r.a.length);
 }
 
 RC_GTEST_PROP(PaperProperties, AssociationGraphMatchesAllPairs, ()) {
