@@ -3,9 +3,10 @@
 // chosen sequence and for random feasible sequences of the association graph, it compares
 // core::paper::alternate_handovers with the optimum of P3(B) (Ipopt and the bend-point solver
 // core::sequence_exact; the shorter of the two, which must agree) and prints the distribution
-// of the relative excess. The smallest sequence (fewest stations) with an excess above 1e-6
-// becomes a scenario of only its stations; with --save FILE the smallest one on which
-// `cellfly verify` reports the gap on the planner's own sequence is written there.
+// of the relative excess. The sequences with an excess above 1e-6 are listed, fewest stations
+// first; each becomes a scenario of only its stations (in sequence order), and the first on
+// which `cellfly verify --no-bound` reports that sequence "suboptimal" is printed (and written
+// to FILE with --save FILE).
 //
 //   ninja -C build planner_gap_study
 //   ./build/tests/bench/planner_gap_study [--instances 60] [--seed 2026] [--stations 4,6,8,12,16,20]
@@ -224,19 +225,30 @@ int main(int argc, char** argv) {
                 r.exact, r.excess);
   }
 
-  // The smallest reduced scenario whose own verification shows the gap on its chosen sequence.
+  // The smallest reduced scenario (the sequence's stations in sequence order) on which
+  // verify_scenario, as `cellfly verify --no-bound` runs it (every simple sequence evaluated),
+  // reports that sequence "suboptimal". With branch and bound it is pruned: a shorter sequence
+  // exists (see docs/verification.md).
+  std::vector<int> order;
   for (const std::size_t g : gaps) {
     const Record& r = records[g];
     const core::Scenario sub = sub_scenario(scenarios[g], r.sequence, "planner-gap-smallest");
-    const verify::VerificationReport report = verify::verify_scenario(sub);
-    if (report.sequences.empty() || report.verdict != "suboptimal") continue;
-    const verify::SequenceVerification& v = report.sequences.front();
+    order.resize(sub.stations.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+    core::paper::SequenceSearchOptions exhaustive;  // `cellfly verify --no-bound`: every sequence
+    exhaustive.branch_and_bound = false;
+    const verify::VerificationReport report = verify::verify_scenario(sub, exhaustive);
+    const auto row = std::find_if(report.sequences.begin(), report.sequences.end(),
+                                  [&](const verify::SequenceVerification& v) { return v.sequence == order; });
+    if (row == report.sequences.end() || row->verdict != verify::SequenceVerdict::Suboptimal) continue;
     std::printf("\nsmallest scenario showing the gap: %zu stations (from L=%zu seed %llu, sequence [%s])\n",
                 sub.stations.size(), r.stations, static_cast<unsigned long long>(r.seed),
                 sequence_text(r.sequence).c_str());
-    std::printf("  verify: sequence [%s] planner %.9f optimum %.9f lower bound %.9f gap %.3e m (%.3e relative)\n",
-                sequence_text(v.sequence).c_str(), v.planner_length, v.optimum, v.lower_bound, v.certified_gap,
-                v.relative_gap);
+    std::printf("  verify row %td of %zu: planner %.9f optimum %.9f lower bound %.9f gap %.6f m (%.3e relative)\n",
+                row - report.sequences.begin(), report.sequences.size(), row->planner_length, row->optimum,
+                row->lower_bound, row->certified_gap, row->relative_gap);
+    std::printf("  planner's choice [%s] length %.9f, verdict %s\n", sequence_text(report.plan.sequence).c_str(),
+                report.plan.length, report.verdict.c_str());
     if (!args.save.empty()) {
       std::ofstream out(args.save);
       out << core::scenario_to_json(sub) << "\n";

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 
 #include "cellfly/core/paper/alternating_iteration.hpp"
@@ -35,14 +36,19 @@ TEST(PlannerGapExample, AlternatingIterationStopsAboveTheIpoptOptimum) {
   EXPECT_LE(ipopt.lower_bound, ipopt.length * (1.0 + 1e-12));
 }
 
+// As `cellfly verify --no-bound` runs it: every simple sequence evaluated, the gap sequence
+// among them reported suboptimal with a proved gap; the planner's own choice is another
+// (shorter) sequence, on which the iteration is optimal.
 TEST(PlannerGapExample, VerifierReportsSuboptimalWithAProvedGap) {
   const core::Scenario sc = gap_example();
-  const VerificationReport report = verify_scenario(sc);
+  core::paper::SequenceSearchOptions exhaustive;
+  exhaustive.branch_and_bound = false;
+  const VerificationReport report = verify_scenario(sc, exhaustive);
   ASSERT_TRUE(report.plan.feasible());
-  ASSERT_FALSE(report.sequences.empty());
-  const SequenceVerification& v = report.sequences.front();
-  EXPECT_EQ(v.sequence, file_order(sc));
-  EXPECT_EQ(report.verdict, "suboptimal");
+  const auto row = std::find_if(report.sequences.begin(), report.sequences.end(),
+                                [&](const SequenceVerification& v) { return v.sequence == file_order(sc); });
+  ASSERT_NE(row, report.sequences.end());
+  const SequenceVerification& v = *row;
   EXPECT_EQ(v.verdict, SequenceVerdict::Suboptimal);
   const SequenceSolution* ipopt = nullptr;
   for (const SequenceSolution& s : v.solutions) {
@@ -53,6 +59,8 @@ TEST(PlannerGapExample, VerifierReportsSuboptimalWithAProvedGap) {
   EXPECT_GT(v.planner_length, ipopt->length * (1.0 + 1e-6));
   EXPECT_GT(v.relative_gap, 1e-6);
   EXPECT_LE(v.solver_spread, 1e-7);
+  EXPECT_NE(report.plan.sequence, file_order(sc));
+  EXPECT_LT(report.plan.length, v.planner_length);
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ std::string describe(const std::vector<int>& sequence, std::uint64_t seed, std::
 // Ipopt's answer is <= Ipopt's length <= the alternating iteration's length; every exact
 // certificate passes on Ipopt's path.
 TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) {
-  int with_sequence = 0;
+  int checked = 0;
+  int single_arc_touches = 0;  // paths whose only Proposition 1 failures are merged runs
   check_seeded(
       [&] {
         const auto index = *uniform_in<std::uint64_t>(0, 1u << 30);
@@ -49,7 +50,6 @@ TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) 
         core::Rng rng(seed);
         const auto sequence = cellfly::testing::random_sequence(graph, rng, 10);
         RC_PRE(sequence.has_value());
-        ++with_sequence;
         const std::string where = describe(*sequence, seed, stations);
         const core::SequenceProblem problem = core::make_sequence_problem(sc, *sequence);
 
@@ -57,8 +57,11 @@ TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) 
         const std::vector<Vec2> warm(planner.points.begin() + 1, planner.points.end() - 1);
         const SequenceSolution ipopt = solve_with_ipopt(problem, &warm);
         const SequenceSolution nlopt = solve_with_nlopt(problem, &warm);
-        RC_ASSERT(ipopt.success);
-        RC_ASSERT(nlopt.success);
+        if (!ipopt.success || !nlopt.success) {
+          RC_FAIL(where + ": ipopt " + ipopt.status + " feasible " + std::to_string(ipopt.feasible) + " (" +
+                  ipopt.formulation + "), nlopt " + nlopt.status + " feasible " + std::to_string(nlopt.feasible) +
+                  " (" + nlopt.formulation + ")");
+        }
         if (relative_difference(ipopt.length, nlopt.length) > 1e-7) {
           RC_FAIL(where + ": ipopt " + std::to_string(ipopt.length) + " nlopt " + std::to_string(nlopt.length) +
                   " (" + ipopt.formulation + " / " + nlopt.formulation + ")");
@@ -66,8 +69,24 @@ TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) 
 
         const DualBound lb = dual_bound_from_path(problem, ipopt.points, &ipopt.multipliers);
         const double bound = std::max(lb.lower_bound, ipopt.lower_bound);
-        RC_ASSERT(bound <= ipopt.length * (1.0 + 1e-12));
-        RC_ASSERT(bound <= nlopt.length * (1.0 + 1e-12));
+        // The solvers' points are feasible within the geometry tolerance (a hair outside a disk
+        // by max_violation): moving each into its lens changes the length by at most twice
+        // that, so such a path may undercut the optimum, and the bound, by that much.
+        auto undercut = [&](const SequenceSolution& s) {
+          return 2.0 * static_cast<double>(problem.disks.size()) * std::max(0.0, s.max_violation);
+        };
+        if (!(bound <= ipopt.length * (1.0 + 1e-12) + undercut(ipopt) &&
+              bound <= nlopt.length * (1.0 + 1e-12) + undercut(nlopt))) {
+          std::ostringstream os;
+          os.precision(17);
+          os << where << ": bound " << bound << " above ipopt " << ipopt.length << " / nlopt " << nlopt.length
+             << " (violation " << ipopt.max_violation << " m; " << ipopt.formulation << ")";
+          RC_FAIL(os.str());
+        }
+        if (ipopt.length - bound > 1e-8 * ipopt.length) {
+          RC_FAIL(where + ": dual bound " + std::to_string(bound) + " does not close on ipopt " +
+                  std::to_string(ipopt.length));
+        }
         if (!(ipopt.length <= planner.length * (1.0 + 1e-9))) {
           RC_FAIL(where + ": ipopt " + std::to_string(ipopt.length) + " above the planner " +
                   std::to_string(planner.length));
@@ -75,10 +94,27 @@ TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) 
 
         const geometry::PathCertificate c =
             geometry::certify_path(problem.start, problem.goal, problem.disks, ipopt.points);
-        if (!c.pass()) RC_FAIL(where + ": " + geometry::describe_failures(c));
+        const bool others = c.endpoints && c.handover_regions.pass && c.inside.pass && c.kkt.pass;
+        if (!others) RC_FAIL(where + ": " + geometry::describe_failures(c));
+        // Proposition 1 is the paper's claim for optima whose legs do not vanish. Where a run of
+        // handover points coincides, the optimum may touch one circle only (the hand case
+        // three-disks-zero-leg, docs/verification.md): there the KKT certificate, which has
+        // passed, is the one that applies.
+        bool touch = false;
+        for (const geometry::HandoverPointCertificate& p : c.points) {
+          if (p.proposition1.pass) continue;
+          if (p.group_first == p.group_last) RC_FAIL(where + ": " + geometry::describe_failures(c));
+          touch = true;
+        }
+        single_arc_touches += touch ? 1 : 0;
+        ++checked;
       },
       20261213, 300);
-  EXPECT_GE(with_sequence, 250);
+  EXPECT_GE(checked, 250);
+  // Most sequences have no vanished leg: the exception must stay one.
+  EXPECT_LT(single_arc_touches, checked / 2);
+  ::testing::Test::RecordProperty("paths_with_single_arc_touch", single_arc_touches);
+  ::testing::Test::RecordProperty("paths_checked", checked);
 }
 
 }  // namespace

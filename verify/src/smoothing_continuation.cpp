@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "cellfly/verify/dual_bound.hpp"
+#include "cellfly/verify/handover_snap.hpp"
 #include "cellfly/verify/path_feasibility.hpp"
 
 namespace cellfly::verify::detail {
@@ -25,6 +26,7 @@ struct Candidate {
   bool polished = false;
   int merged = 0;
   int clamped = 0;
+  int snapped = 0;
 };
 
 }  // namespace
@@ -60,8 +62,16 @@ ContinuationResult solve_by_continuation(const SequenceProblem& problem, const s
   best.length = std::numeric_limits<double>::infinity();
   auto consider = [&](Candidate c) {
     c.clamped = clamp_into_lenses(problem, c.points);
+    c.snapped = snap_handovers(problem, c.points);
+    if (c.snapped > 0) c.clamped += clamp_into_lenses(problem, c.points);
     c.length = core::polyline_length(c.points);
-    if (c.length < best.length) best = std::move(c);
+    // Shortest first, but within 1e-12 relative a converged stage's answer beats one from a
+    // stage that stopped early (its status is the one reported).
+    const double tie = 1e-12 * std::max(c.length, 1e-300);
+    const bool better = c.stage.ok == best.stage.ok ? c.length < best.length
+                        : c.stage.ok                ? c.length <= best.length + tie
+                                                    : c.length < best.length - tie;
+    if (better || !std::isfinite(best.length)) best = std::move(c);
   };
   DualBound bound;
   bound.lower_bound = -std::numeric_limits<double>::infinity();
@@ -69,7 +79,7 @@ ContinuationResult solve_by_continuation(const SequenceProblem& problem, const s
   for (int round = 0;; ++round) {
     const std::vector<Vec2> hint = chain.leg_multipliers(x.data(), eps);
     const std::vector<Vec2> smoothed_points = chain.points(x.data());
-    consider({smoothed_points, 0.0, smoothed, false, 0, 0});
+    consider({smoothed_points, 0.0, smoothed, false, 0, 0, 0});
     out.final_eps = eps;
 
     // Exact polishes: vanished legs merged, every other leg smooth at eps = 0.
@@ -82,7 +92,7 @@ ContinuationResult solve_by_continuation(const SequenceProblem& problem, const s
       const SequenceChain merged(problem, &groups);
       const StageResult polish = run(merged, merged.variables_from(&smoothed_points), settings.polish_eps, true);
       // Every polish answer is a path (clamped into the lenses): the shortest one is kept.
-      consider({merged.points(polish.x.data()), 0.0, polish, true, vanished_legs(groups), 0});
+      consider({merged.points(polish.x.data()), 0.0, polish, true, vanished_legs(groups), 0, 0});
       if (polish.ok) {
         const std::vector<Vec2> exact = merged.exact_multipliers(polish.x.data(), polish.multipliers);
         const DualBound b = dual_bound_from_path(problem, best.points, &exact);
@@ -90,7 +100,9 @@ ContinuationResult solve_by_continuation(const SequenceProblem& problem, const s
       }
       const DualBound b = dual_bound_from_path(problem, best.points, &hint);
       if (b.lower_bound > bound.lower_bound) bound = b;
-      certified = best.length - bound.lower_bound <= settings.gap_tolerance * best.length;
+      // Certified by the bound and produced by a converged stage: a polish that stopped early
+      // (iteration cap) leaves the next merge factor and the refinement to try.
+      certified = best.length - bound.lower_bound <= settings.gap_tolerance * best.length && best.stage.ok;
       if (certified) break;
     }
     if (certified || round >= settings.max_refinements) break;
@@ -110,6 +122,7 @@ ContinuationResult solve_by_continuation(const SequenceProblem& problem, const s
   out.polished = best.polished;
   out.merged_legs = best.merged;
   out.clamped_points = best.clamped;
+  out.snapped_moves = best.snapped;
   return out;
 }
 
@@ -131,7 +144,7 @@ SequenceSolution to_solution(const SequenceProblem& problem, ContinuationResult 
   s.formulation = std::to_string(result.stages) + " stages, final eps " + std::to_string(result.final_eps) + ", " +
                   (result.polished ? "exact polish (" + std::to_string(result.merged_legs) + " vanished legs merged)"
                                    : std::string("smoothed answer"));
-  s.formulation += " [" + result.stage_log + "]";
+  s.formulation += ", " + std::to_string(result.snapped_moves) + " snap moves [" + result.stage_log + "]";
   s.points = std::move(result.points);
   s.multipliers = std::move(result.dual);
   return s;

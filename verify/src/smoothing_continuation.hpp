@@ -49,6 +49,7 @@ struct ContinuationResult {
   bool polished = false;     ///< `points` come from an exact (eps = 0) polish
   int merged_legs = 0;       ///< vanished legs merged in that polish
   int clamped_points = 0;
+  int snapped_moves = 0;     ///< moves of snap_handovers on `points` (Proposition 1 placement)
   double final_eps = 0.0;    ///< smoothing of the last smoothed stage
   std::string stage_log;     ///< per stage: s (smoothed) or p (polish), iterations, ! if failed
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <numeric>
 
 #include "cellfly/core/paper/paper_planner.hpp"
@@ -72,7 +73,11 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
     v.lower_bound = std::max(v.lower_bound, lb);
   };
   bound_at(planner.points);
-  for (const SequenceSolution& s : v.solutions) bound_at(s.points);
+  for (const SequenceSolution& s : v.solutions) {
+    bound_at(s.points);
+    // A solver's own dual point (its multipliers, repaired where legs vanish) is as valid.
+    if (std::isfinite(s.lower_bound)) v.lower_bound = std::max(v.lower_bound, s.lower_bound);
+  }
 
   v.optimum = v.solutions.empty() ? planner.length : v.solutions.front().length;
   for (const SequenceSolution& a : v.solutions) {
