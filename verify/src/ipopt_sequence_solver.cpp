@@ -58,6 +58,9 @@ class IpoptStages {
     o.SetStringValue("mu_strategy", settings.mu_strategy);
     // No relaxation of the disk constraints: the answer must lie in the closed lenses.
     o.SetNumericValue("bound_relax_factor", 0.0);
+    // MUMPS reserves 1000% extra workspace by default: on these tiny systems allocating it is
+    // half the solve time. Ipopt grows the workspace and refactorises if it is ever short.
+    o.SetIntegerValue("mumps_mem_percent", 5);
     initialised_ = app_->Initialize(std::getenv("CELLFLY_IPOPT_OPT") ? std::getenv("CELLFLY_IPOPT_OPT") : "") == Ipopt::Solve_Succeeded;
   }
 
