@@ -94,8 +94,10 @@ detail::StageResult run_nlopt(const SequenceChain& chain, const std::vector<doub
   nlopt::opt opt(algorithm, n);
   opt.set_min_objective(objective, &data);
   if (m > 0) opt.add_inequality_mconstraint(disk_constraints, &data, std::vector<double>(m, s.constraint_tol));
-  opt.set_xtol_rel(s.xtol_rel);
-  opt.set_ftol_rel(s.ftol_rel);
+  // Smoothed stages only locate the answer (as Ipopt's smoothed_tol): looser stopping tests.
+  const bool smoothed = eps > s.polish_eps && algorithm != nlopt::LN_COBYLA;
+  opt.set_xtol_rel(smoothed ? s.smoothed_xtol_rel : s.xtol_rel);
+  opt.set_ftol_rel(smoothed ? s.smoothed_ftol_rel : s.ftol_rel);
   opt.set_maxeval(max_evaluations);
   if (initial_step > 0.0) opt.set_initial_step(initial_step);
   std::vector<double> x = x0;

@@ -24,6 +24,8 @@ struct NloptSettings {
   double polish_proximal = 1e-6;
   double xtol_rel = 1e-13;
   double ftol_rel = 1e-15;
+  double smoothed_xtol_rel = 1e-11;  ///< gradient methods' smoothed stages (they only locate the answer)
+  double smoothed_ftol_rel = 1e-13;
   double constraint_tol = 1e-13;  ///< per disk constraint (|x - c|^2 - r^2, scaled units)
   int max_evaluations = 4000;     ///< per stage
   /// COBYLA: the exact length (no smoothing), restarted with these initial steps (scaled units).
