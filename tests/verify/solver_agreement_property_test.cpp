@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <sstream>
 #include <string>
@@ -37,6 +38,7 @@ std::string describe(const std::vector<int>& sequence, std::uint64_t seed, std::
 TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) {
   int checked = 0;
   int single_arc_touches = 0;  // paths whose only Proposition 1 failures are merged runs
+  double worst_difference = 0.0;
   check_seeded(
       [&] {
         const auto index = *uniform_in<std::uint64_t>(0, 1u << 30);
@@ -62,6 +64,7 @@ TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) 
                   ipopt.formulation + "), nlopt " + nlopt.status + " feasible " + std::to_string(nlopt.feasible) +
                   " (" + nlopt.formulation + ")");
         }
+        worst_difference = std::max(worst_difference, relative_difference(ipopt.length, nlopt.length));
         if (relative_difference(ipopt.length, nlopt.length) > 1e-7) {
           RC_FAIL(where + ": ipopt " + std::to_string(ipopt.length) + " nlopt " + std::to_string(nlopt.length) +
                   " (" + ipopt.formulation + " / " + nlopt.formulation + ")");
@@ -115,6 +118,9 @@ TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) 
   EXPECT_LT(single_arc_touches, checked / 2);
   ::testing::Test::RecordProperty("paths_with_single_arc_touch", single_arc_touches);
   ::testing::Test::RecordProperty("paths_checked", checked);
+  std::ostringstream worst;
+  worst << worst_difference;
+  ::testing::Test::RecordProperty("max_ipopt_nlopt_relative_difference", worst.str());
 }
 
 }  // namespace
