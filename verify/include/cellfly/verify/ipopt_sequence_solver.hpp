@@ -11,7 +11,8 @@ namespace cellfly::verify {
 /// legs make the length non-differentiable (and the epigraph form lose LICQ), so each leg is
 /// smoothed to sqrt(|d|^2 + eps^2), eps is driven down `eps_schedule` over warm-started solves,
 /// and a final polish solves the exact length with the vanished legs' points merged into one
-/// variable (docs/verification.md explains the choice).
+/// variable; the answer's points are then placed exactly (handover_snap.hpp). docs/verification.md
+/// explains the choices.
 struct IpoptSettings {
   /// Smoothing of the first stages, in units of the largest radius of the sequence.
   std::vector<double> eps_schedule{1e-3};
