@@ -4,6 +4,12 @@ function(cellfly_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(CELLFLY_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
+    # GCC 12 reports -Wrestrict inside libstdc++'s std::string concatenation at -O2 (GCC bug
+    # 105651, a false positive); it stays a warning.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+       AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      target_compile_options(${target} PRIVATE -Wno-error=restrict)
+    endif()
   endif()
   if(CELLFLY_SANITIZE)
     target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer
