@@ -27,7 +27,7 @@ struct NavigationMesh : ConvexMesh {
     double radius = 0.0;  ///< cap / disk: that disk's radius
     /// Triangle: its vertices counter-clockwise. Cap: the chord pts[0] -> pts[1] (the cap lies
     /// to its right) and the disk's centre pts[2]. Disk: the centre pts[2].
-    std::array<Vec2, 3> pts{};
+    std::array<Vec2, 3> pts{Vec2(0.0, 0.0), Vec2(0.0, 0.0), Vec2(0.0, 0.0)};  // Eigen leaves {} uninitialised
   };
   std::vector<Cell> cells;
   std::vector<Vec2> vertices;  ///< the corners, by vertex id
