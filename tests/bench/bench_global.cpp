@@ -140,6 +140,33 @@ std::vector<Query> query_pairs(const Scenario& sc, std::size_t count) {
   return pairs;
 }
 
+// Mission-length query pairs: covered points whose distance lies in [near, far] metres (a
+// UAV's mission, not a crossing of the whole network).
+std::vector<Query> mission_pairs(const Scenario& sc, std::size_t count, double near, double far) {
+  Rng rng(kQuerySeed + 1);
+  auto covered_near = [&](std::size_t i) {
+    const double r = std::sqrt(rng.uniform()) * sc.stations[i].radius;
+    const double a = rng.uniform(0.0, 2.0 * std::numbers::pi);
+    return Vec2(sc.stations[i].position + r * Vec2(std::cos(a), std::sin(a)));
+  };
+  auto any_station = [&] {
+    return std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(sc.stations.size())),
+                    sc.stations.size() - 1);
+  };
+  std::vector<Query> pairs;
+  while (pairs.size() < count) {
+    const Vec2 s = covered_near(any_station());
+    for (int tries = 0; tries < 100000; ++tries) {
+      const std::size_t j = any_station();
+      const double d = (sc.stations[j].position - s).norm();
+      if (d < near || d > far) continue;
+      pairs.push_back({s, covered_near(j)});
+      break;
+    }
+  }
+  return pairs;
+}
+
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
@@ -147,9 +174,9 @@ double percentile(std::vector<double> v, double p) {
 }
 
 // One network: preprocessing, memory, and `count` queries on it.
-std::string scale_row(const std::string& name, std::size_t stations, std::size_t count) {
+std::string scale_row(const std::string& name, std::size_t stations, std::size_t count, bool missions = false) {
   const Scenario sc = generate_instance(layout(name, stations), kNetworkSeed);
-  const std::vector<Query> pairs = query_pairs(sc, count);
+  const std::vector<Query> pairs = missions ? mission_pairs(sc, count, 10000.0, 30000.0) : query_pairs(sc, count);
   const double rss_before = peak_rss_mb();
   const double t0 = cpu_seconds();
   const global::GlobalNetwork net(sc);
@@ -333,6 +360,17 @@ int main(int argc, char** argv) {
     for (std::size_t l : sizes) {
       print_or_fail(in_child([&] { return scale_row(name, l, queries); }, 600), name + " | " + std::to_string(l));
     }
+  }
+
+  std::printf("\n## global at network scale, mission-length queries\n\n");
+  std::printf("The same networks and columns, with %zu query pairs 10-30 km apart (a UAV mission) instead\n"
+              "of crossings of the whole network.\n\n",
+              queries);
+  std::printf("| layout | L | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string name : {"hex600", "hex800", "hex1000", "uniform"}) {
+    const std::size_t l = sizes.back();
+    print_or_fail(in_child([&] { return scale_row(name, l, queries, true); }, 600), name + " | " + std::to_string(l));
   }
 
   const std::size_t instances = quick ? 3 : 8;
