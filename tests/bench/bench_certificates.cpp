@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include "cellfly/core/generators/rng.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
 #include "cellfly/core/scenario_error.hpp"
 #include "cellfly/geometry/certificates.hpp"
@@ -20,20 +19,9 @@ namespace {
 using namespace cellfly;
 using geometry::Vec2;
 
-// Arg 0: the shared wave chain of 20 disks. Arg k > 0: a chain of 20 disks of radius 500 m,
-// centres 800 m apart along x with a seeded (k) zig-zag of up to +-200 m, start and goal inside
-// the end disks.
+// Arg 0: the shared wave chain of 20 disks. Arg k > 0: the zig-zag chain of seed k.
 core::SequenceProblem chain20(std::int64_t arg) {
-  if (arg == 0) return bench::wave_chain(20);
-  core::Rng rng(static_cast<std::uint64_t>(arg));
-  core::SequenceProblem p;
-  for (int k = 0; k < 20; ++k) {
-    const double side = k % 2 == 0 ? 1.0 : -1.0;
-    p.disks.push_back({{800.0 * k, side * rng.uniform(0.0, 200.0)}, 500.0});
-  }
-  p.start = p.disks.front().center + Vec2(-300.0, rng.uniform(-200.0, 200.0));
-  p.goal = p.disks.back().center + Vec2(300.0, rng.uniform(-200.0, 200.0));
-  return p;
+  return arg == 0 ? bench::wave_chain(20) : bench::zigzag_chain20(static_cast<std::uint64_t>(arg));
 }
 
 void BM_AlternatingIteration20(benchmark::State& state) {

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstdint>
 
-#include "cellfly/core/generators/rng.hpp"
 #include "cellfly/core/paper/alternating_iteration.hpp"
 #include "cellfly/core/sequence_exact/sequence_exact.hpp"
 #include "cellfly/geometry/certificates.hpp"
@@ -16,28 +15,16 @@
 #include "cellfly/verify/ipopt_sequence_solver.hpp"
 #include "cellfly/verify/nlopt_sequence_solver.hpp"
 #include "cellfly/verify/verifier.hpp"
+#include "fixtures.hpp"
 
 namespace {
 
 using namespace cellfly;
 using geometry::Vec2;
 
-// 20 disks of radius 500 m, centres 800 m apart along x with a seeded zig-zag of up to
-// +-200 m; start and goal inside the end disks.
-core::SequenceProblem seeded_chain20(std::uint64_t seed) {
-  core::Rng rng(seed);
-  core::SequenceProblem p;
-  for (int k = 0; k < 20; ++k) {
-    const double side = k % 2 == 0 ? 1.0 : -1.0;
-    p.disks.push_back({{800.0 * k, side * rng.uniform(0.0, 200.0)}, 500.0});
-  }
-  p.start = p.disks.front().center + Vec2(-300.0, rng.uniform(-200.0, 200.0));
-  p.goal = p.disks.back().center + Vec2(300.0, rng.uniform(-200.0, 200.0));
-  return p;
-}
 
 struct Fixture {
-  core::SequenceProblem problem = seeded_chain20(7);
+  core::SequenceProblem problem = bench::zigzag_chain20(7);
   core::paper::AlternatingResult planner = core::paper::alternate_handovers(problem);
   std::vector<Vec2> warm{planner.points.begin() + 1, planner.points.end() - 1};
   verify::SequenceSolution ipopt = verify::solve_with_ipopt(problem, &warm);

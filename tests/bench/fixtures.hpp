@@ -21,6 +21,20 @@ inline core::SequenceProblem wave_chain(int n) {
   return p;
 }
 
+/// A seeded chain of 20 disks (R = 500 m), centres 800 m apart along x with a zig-zag of up
+/// to +-200 m, start and goal inside the end disks.
+inline core::SequenceProblem zigzag_chain20(std::uint64_t seed) {
+  core::Rng rng(seed);
+  core::SequenceProblem p;
+  for (int k = 0; k < 20; ++k) {
+    const double side = k % 2 == 0 ? 1.0 : -1.0;
+    p.disks.push_back({{800.0 * k, side * rng.uniform(0.0, 200.0)}, 500.0});
+  }
+  p.start = p.disks.front().center + core::Vec2(-300.0, rng.uniform(-200.0, 200.0));
+  p.goal = p.disks.back().center + core::Vec2(300.0, rng.uniform(-200.0, 200.0));
+  return p;
+}
+
 /// Seeded paper-size instances (3 km x 3 km, R = 500 m) with L stations; only the first
 /// `count` that are feasible under `keep`.
 template <typename Keep>
