@@ -108,18 +108,24 @@ LayoutOptions layout(const std::string& name, std::size_t stations) {
   return o;
 }
 
+std::size_t any_station(const Scenario& sc, Rng& rng) {
+  return std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(sc.stations.size())),
+                  sc.stations.size() - 1);
+}
+
+// A uniform point of station i's disk.
+Vec2 point_in_disk(const Scenario& sc, std::size_t i, Rng& rng) {
+  const double r = std::sqrt(rng.uniform()) * sc.stations[i].radius;
+  const double a = rng.uniform(0.0, 2.0 * std::numbers::pi);
+  return Vec2(sc.stations[i].position + r * Vec2(std::cos(a), std::sin(a)));
+}
+
 // Query pairs on one network, drawn like generate_instance's start and goal: covered points
 // (a random station, then a uniform point of its disk), the goal at least half the layout's
 // diagonal from the start when such a point is found in 64 tries.
 std::vector<Query> query_pairs(const Scenario& sc, std::size_t count) {
   Rng rng(kQuerySeed);
-  auto covered = [&] {
-    const auto i = std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(sc.stations.size())),
-                            sc.stations.size() - 1);
-    const double r = std::sqrt(rng.uniform()) * sc.stations[i].radius;
-    const double a = rng.uniform(0.0, 2.0 * std::numbers::pi);
-    return Vec2(sc.stations[i].position + r * Vec2(std::cos(a), std::sin(a)));
-  };
+  auto covered = [&] { return point_in_disk(sc, any_station(sc, rng), rng); };
   Vec2 lo = sc.stations.front().position;
   Vec2 hi = lo;
   for (const Station& s : sc.stations) {
@@ -144,23 +150,14 @@ std::vector<Query> query_pairs(const Scenario& sc, std::size_t count) {
 // UAV's mission, not a crossing of the whole network).
 std::vector<Query> mission_pairs(const Scenario& sc, std::size_t count, double near, double far) {
   Rng rng(kQuerySeed + 1);
-  auto covered_near = [&](std::size_t i) {
-    const double r = std::sqrt(rng.uniform()) * sc.stations[i].radius;
-    const double a = rng.uniform(0.0, 2.0 * std::numbers::pi);
-    return Vec2(sc.stations[i].position + r * Vec2(std::cos(a), std::sin(a)));
-  };
-  auto any_station = [&] {
-    return std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(sc.stations.size())),
-                    sc.stations.size() - 1);
-  };
   std::vector<Query> pairs;
   while (pairs.size() < count) {
-    const Vec2 s = covered_near(any_station());
+    const Vec2 s = point_in_disk(sc, any_station(sc, rng), rng);
     for (int tries = 0; tries < 100000; ++tries) {
-      const std::size_t j = any_station();
+      const std::size_t j = any_station(sc, rng);
       const double d = (sc.stations[j].position - s).norm();
       if (d < near || d > far) continue;
-      pairs.push_back({s, covered_near(j)});
+      pairs.push_back({s, point_in_disk(sc, j, rng)});
       break;
     }
   }
