@@ -57,6 +57,7 @@ std::vector<std::pair<Vec2, Vec2>> mesh_boxes(const geometry::NavigationMesh& na
 GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav)
     : dec_(geometry::decompose_coverage(disks)),
       nav_(geometry::build_navigation_mesh(dec_)),
+      search_mesh_(geometry::merge_convex_cells(nav_)),
       power_grid_(disk_boxes(dec_), length_tolerance(disks)),
       mesh_grid_(mesh_boxes(nav_), length_tolerance(disks)),
       component_(components(dec_)),
@@ -95,6 +96,15 @@ std::vector<int> GlobalNetwork::mesh_cells_at(const Vec2& p) const {
   std::vector<int> cells;
   for (int c : mesh_grid_.candidates(p)) {
     if (nav_.contains(c, p, tol_)) cells.push_back(c);
+  }
+  return cells;
+}
+
+std::vector<int> GlobalNetwork::search_cells_at(const Vec2& p) const {
+  std::vector<int> cells;
+  for (int c : mesh_cells_at(p)) {
+    const int m = search_mesh_.cell_of[static_cast<std::size_t>(c)];
+    if (std::find(cells.begin(), cells.end(), m) == cells.end()) cells.push_back(m);
   }
   return cells;
 }
@@ -172,13 +182,13 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
   }
 
   detail::SearchInput in;
-  in.mesh = &nav_;
+  in.mesh = &search_mesh_.mesh;
   in.vertex_count = nav_.vertices.size();
   in.start = start;
   in.goal = goal;
   in.tol = tol_;
-  in.start_cells = mesh_cells_at(start);
-  in.goal_cells = mesh_cells_at(goal);
+  in.start_cells = search_cells_at(start);
+  in.goal_cells = search_cells_at(goal);
   if (in.start_cells.empty() || in.goal_cells.empty()) {
     throw std::logic_error("global: a covered point lies in no cell of the navigation mesh");
   }
@@ -198,7 +208,7 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
 }
 
 std::size_t GlobalNetwork::memory_bytes() const {
-  return dec_.memory_bytes() + nav_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
+  return dec_.memory_bytes() + nav_.memory_bytes() + search_mesh_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
          component_.capacity() * sizeof(int);
 }
 

@@ -7,6 +7,7 @@
 #include "cellfly/core/plan_result.hpp"
 #include "cellfly/core/scenario.hpp"
 #include "cellfly/geometry/coverage_decomposition.hpp"
+#include "cellfly/geometry/merged_mesh.hpp"
 #include "cellfly/geometry/navigation_mesh.hpp"
 
 namespace cellfly::core::global {
@@ -26,7 +27,8 @@ struct QueryStats {
 ///    on shared radical-axis segments (geometry::decompose_coverage): the nearest-GBS
 ///    association, connected components and the coverage boundary's corners;
 ///  - builds the navigation mesh (geometry::build_navigation_mesh): convex cells whose
-///    vertices are all corners of the boundary;
+///    vertices are all corners of the boundary, and merges its triangles into larger convex
+///    polygons for the search (geometry::merge_convex_cells);
 ///  - builds point location for both.
 /// A query is an any-angle interval search over the navigation mesh's portals: search nodes
 /// are a root (start or corner) and an interval of a portal it sees; successors are projected
@@ -57,12 +59,15 @@ class GlobalNetwork {
  private:
   geometry::CoverageDecomposition dec_;
   geometry::NavigationMesh nav_;
+  geometry::MergedMesh search_mesh_;
   BoxGrid power_grid_;
   BoxGrid mesh_grid_;
   std::vector<int> component_;
   UavParams uav_;
   double tol_ = 0.0;  // length tolerance of the predicates, metres
 
+  // The search mesh's cells holding p (merged from the navigation mesh's).
+  [[nodiscard]] std::vector<int> search_cells_at(const Vec2& p) const;
   void associate(const std::vector<Vec2>& bends, const std::vector<int>& start_cells, PlanResult& result) const;
 };
 
