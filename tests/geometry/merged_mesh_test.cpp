@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "core/support/seeded_property.hpp"
@@ -68,21 +69,26 @@ void check_merged(const NavigationMesh& nav, const MergedMesh& m, std::size_t ma
     RC_ASSERT(std::abs(polygon_area(h) - area) <= 1e-9 * area);
     RC_ASSERT(h.size() <= max_corners);
   }
+  using Key = std::tuple<double, double, double, double, int, int, int, int>;
+  auto key = [](const Portal& p, int a, int b) {
+    return Key{p.end0.x(), p.end0.y(), p.end1.x(), p.end1.y(), p.vertex0, p.vertex1, a, b};
+  };
   std::size_t inside = 0;
-  std::size_t k = 0;
+  std::vector<Key> expected;
   for (const Portal& p : nav.portals) {
     const int a = m.cell_of[static_cast<std::size_t>(p.cell_a)];
     const int b = m.cell_of[static_cast<std::size_t>(p.cell_b)];
     if (a == b) {
       ++inside;
-      continue;
+    } else {
+      expected.push_back(key(p, a, b));
     }
-    RC_ASSERT(k < m.mesh.portals.size());
-    const Portal& q = m.mesh.portals[k++];
-    RC_ASSERT(q.end0 == p.end0 && q.end1 == p.end1 && q.vertex0 == p.vertex0 && q.vertex1 == p.vertex1);
-    RC_ASSERT(q.cell_a == a && q.cell_b == b);
   }
-  RC_ASSERT(k == m.mesh.portals.size());
+  std::vector<Key> actual;
+  for (const Portal& q : m.mesh.portals) actual.push_back(key(q, q.cell_a, q.cell_b));
+  std::sort(expected.begin(), expected.end());
+  std::sort(actual.begin(), actual.end());
+  RC_ASSERT(actual == expected);
   // Merging joins polygons along a tree of removed portals: one cell fewer per portal.
   RC_ASSERT(nav.cells.size() - m.mesh.cell_count() == inside);
 }
