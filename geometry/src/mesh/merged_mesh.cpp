@@ -16,9 +16,8 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
-// Position of the directed edge from -> to in a counter-clockwise cycle, or -1.
-int edge_at(const std::vector<Vec2>& cycle, const Vec2& from, const Vec2& to) {
-  const std::size_t n = cycle.size();
+// Position of the directed edge from -> to in a counter-clockwise cycle of n points, or -1.
+int edge_at(const Vec2* cycle, std::size_t n, const Vec2& from, const Vec2& to) {
   for (std::size_t i = 0; i < n; ++i) {
     if (cycle[i] == from && cycle[(i + 1) % n] == to) return static_cast<int>(i);
   }
@@ -38,9 +37,17 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
   const std::size_t n = nav.cells.size();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  std::vector<std::vector<Vec2>> cycle(n);  // counter-clockwise, for each polygon's root
+  // Each polygon's counter-clockwise cycle, at its root: points [start, start + size) of a
+  // pool that merged cycles are appended to (one allocation for them all).
+  std::vector<Vec2> pool;
+  pool.reserve(6 * n);
+  std::vector<std::size_t> start(n, 0);
+  std::vector<std::size_t> size(n, 0);
   for (std::size_t c = 0; c < n; ++c) {
-    if (nav.cells[c].kind == NavigationMesh::Kind::Triangle) cycle[c].assign(nav.cells[c].pts.begin(), nav.cells[c].pts.end());
+    if (nav.cells[c].kind != NavigationMesh::Kind::Triangle) continue;
+    start[c] = pool.size();
+    size[c] = 3;
+    pool.insert(pool.end(), nav.cells[c].pts.begin(), nav.cells[c].pts.end());
   }
   std::vector<char> removed(nav.portals.size(), 0);
   for (std::size_t k = 0; k < nav.portals.size(); ++k) {
@@ -49,44 +56,31 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
         nav.cells[static_cast<std::size_t>(p.cell_b)].kind != NavigationMesh::Kind::Triangle || p.end0 == p.end1) {
       continue;
     }
-    const int a = find_root(parent, p.cell_a);
-    const int b = find_root(parent, p.cell_b);
-    if (a == b) continue;
-    std::vector<Vec2>& ca = cycle[static_cast<std::size_t>(a)];
-    std::vector<Vec2>& cb = cycle[static_cast<std::size_t>(b)];
-    if (ca.size() + cb.size() - 2 > max_corners) continue;
-    // The edge runs u -> v counter-clockwise in one polygon and v -> u in the other.
-    int i = edge_at(ca, p.end0, p.end1);
-    int j = edge_at(cb, p.end1, p.end0);
-    std::vector<Vec2>* first = &ca;
-    std::vector<Vec2>* second = &cb;
-    Vec2 u = p.end0;
-    Vec2 v = p.end1;
+    auto a = static_cast<std::size_t>(find_root(parent, p.cell_a));
+    auto b = static_cast<std::size_t>(find_root(parent, p.cell_b));
+    if (a == b || size[a] + size[b] - 2 > max_corners) continue;
+    // The edge runs u -> v counter-clockwise in polygon a and v -> u in polygon b.
+    int i = edge_at(pool.data() + start[a], size[a], p.end0, p.end1);
+    int j = edge_at(pool.data() + start[b], size[b], p.end1, p.end0);
     if (i < 0 || j < 0) {
-      i = edge_at(cb, p.end0, p.end1);
-      j = edge_at(ca, p.end1, p.end0);
+      std::swap(a, b);
+      i = edge_at(pool.data() + start[a], size[a], p.end0, p.end1);
+      j = edge_at(pool.data() + start[b], size[b], p.end1, p.end0);
       if (i < 0 || j < 0) continue;
-      std::swap(first, second);
     }
-    const std::vector<Vec2>& A = *first;  // ..., a_prev, u, v, a_next, ...
-    const std::vector<Vec2>& B = *second;  // ..., b_prev, v, u, b_next, ...
-    const std::size_t na = A.size();
-    const std::size_t nb = B.size();
+    const std::size_t na = size[a];
+    const std::size_t nb = size[b];
     const auto ia = static_cast<std::size_t>(i);
     const auto jb = static_cast<std::size_t>(j);
-    const Vec2& a_prev = A[(ia + na - 1) % na];
-    const Vec2& a_next = A[(ia + 2) % na];
-    const Vec2& b_prev = B[(jb + nb - 1) % nb];
-    const Vec2& b_next = B[(jb + 2) % nb];
-    if (!left_turn(a_prev, u, b_next) || !left_turn(b_prev, v, a_next)) continue;
-    std::vector<Vec2> merged;
-    merged.reserve(na + nb - 2);
-    for (std::size_t s = 0; s < na; ++s) merged.push_back(A[(ia + 1 + s) % na]);  // v, a_next, ..., a_prev, u
-    for (std::size_t s = 0; s + 2 < nb; ++s) merged.push_back(B[(jb + 2 + s) % nb]);  // b_next, ..., b_prev
-    parent[static_cast<std::size_t>(b)] = a;
-    ca = std::move(merged);
-    cb.clear();
-    cb.shrink_to_fit();
+    auto A = [&](std::size_t s) { return pool[start[a] + (ia + s) % na]; };  // A(0) = u, A(1) = v
+    auto B = [&](std::size_t s) { return pool[start[b] + (jb + s) % nb]; };  // B(0) = v, B(1) = u
+    if (!left_turn(A(na - 1), p.end0, B(2)) || !left_turn(B(nb - 1), p.end1, A(2))) continue;
+    const std::size_t merged = pool.size();
+    for (std::size_t s = 1; s <= na; ++s) pool.push_back(A(s));  // v, a_next, ..., a_prev, u
+    for (std::size_t s = 2; s < nb; ++s) pool.push_back(B(s));   // b_next, ..., b_prev
+    parent[b] = static_cast<int>(a);
+    start[a] = merged;
+    size[a] = na + nb - 2;
     removed[k] = 1;
   }
 
