@@ -90,20 +90,22 @@ void keep_non_negative(double& lo, double& hi, double f0, double f1, double eps)
 // Per-thread storage reused by successive searches (no allocation or clearing per query):
 // the best g of each corner, valid when its stamp is the current search's.
 struct Workspace {
-  std::vector<double> root_g;
-  std::vector<std::uint32_t> root_stamp;
+  struct RootBest {
+    double g;
+    std::uint32_t stamp;  // g is valid when this is the current search's stamp
+  };
+  std::vector<RootBest> roots;  // one cache line serves both
   std::uint32_t stamp = 0;
   std::vector<Node> nodes;
   std::vector<OpenEntry> heap;
 
   void begin(std::size_t ids) {
-    if (root_g.size() < ids) {
-      root_g.assign(ids, 0.0);
-      root_stamp.assign(ids, 0);
+    if (roots.size() < ids) {
+      roots.assign(ids, RootBest{0.0, 0});
       stamp = 0;
     }
     if (++stamp == 0) {  // wrapped around: forget every stamp
-      std::fill(root_stamp.begin(), root_stamp.end(), 0);
+      for (RootBest& r : roots) r.stamp = 0;
       stamp = 1;
     }
     nodes.clear();
@@ -128,13 +130,17 @@ class IntervalSearch {
         open_(ws_.heap),
         vertex_ids_(static_cast<int>(in.vertex_count)) {
     ws_.begin(in.vertex_count + 2 * mesh_.portals.size());
+    for (int c : in_.goal_cells) {
+      const auto row = mesh_.portals_of(c);
+      if (row.size() == 1) goal_entries_.push_back(row[0]);
+    }
   }
 
   SearchPath run() {
     for (int c : in_.start_cells) {
       for (int pi : mesh_.portals_of(c)) {
         const Portal& p = portal(pi);
-        if (geometry::point_segment_distance(in_.start, p.end0, p.end1) <= in_.tol) continue;
+        if (geometry::point_segment_distance(in_.start, p.end0, p.end1) <= in_.tol || dead_end(p.other(c))) continue;
         emit(-1, in_.start, 0.0, pi, 0.0, 1.0, p.other(c), -1);
       }
     }
@@ -173,6 +179,7 @@ class IntervalSearch {
   int vertex_ids_ = 0;
   std::vector<int> fresh_;  // nodes made by the last expansion, not yet on the open list
   std::unordered_map<std::uint64_t, double> full_view_;  // (root, cell) expanded whole, with g
+  std::vector<int> goal_entries_;  // portals into goal cells that have no other portal
 
   // Slot of a corner id in the workspace: vertex ids first, then portal ends.
   [[nodiscard]] std::size_t slot(int id) const {
@@ -191,6 +198,17 @@ class IntervalSearch {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(root_id)) << 32) | static_cast<std::uint32_t>(cell);
   }
 
+  // Calls f(portal) for each portal a path may leave `cell` by: into a cell with another way
+  // out, or into a goal cell.
+  template <class F>
+  void for_each_exit(int cell, F&& f) const {
+    for (int pi : mesh_.through_portals_of(cell)) f(pi);
+    for (int pi : goal_entries_) {
+      const Portal& p = portal(pi);
+      if (p.cell_a == cell || p.cell_b == cell) f(pi);
+    }
+  }
+
   [[nodiscard]] bool is_goal(int cell) const {
     return std::find(in_.goal_cells.begin(), in_.goal_cells.end(), cell) != in_.goal_cells.end();
   }
@@ -200,21 +218,22 @@ class IntervalSearch {
   [[nodiscard]] bool dominated(const Node& n) const {
     if (n.root_id == -1) return false;
     const std::size_t k = slot(n.root_id);
-    return ws_.root_stamp[k] == ws_.stamp && ws_.root_g[k] + eps_g_ < n.g;
+    const Workspace::RootBest& best = ws_.roots[k];
+    return best.stamp == ws_.stamp && best.g + eps_g_ < n.g;
   }
   // Records g as a way to reach corner `id`; false when it was reached more cheaply.
   bool claim_root(int id, double g) {
     const std::size_t k = slot(id);
-    if (ws_.root_stamp[k] != ws_.stamp) {
-      ws_.root_stamp[k] = ws_.stamp;
-      ws_.root_g[k] = g;
+    Workspace::RootBest& best = ws_.roots[k];
+    if (best.stamp != ws_.stamp) {
+      best = {g, ws_.stamp};
       return true;
     }
-    if (ws_.root_g[k] + eps_g_ < g) {
+    if (best.g + eps_g_ < g) {
       ++stats_.nodes_pruned;
       return false;
     }
-    ws_.root_g[k] = std::min(ws_.root_g[k], g);
+    best.g = std::min(best.g, g);
     return true;
   }
 
@@ -228,7 +247,7 @@ class IntervalSearch {
   }
 
   void emit(int root_id, const Vec2& root, double g, int k, double lo, double hi, int next, int parent) {
-    if (dead_end(next)) return;
+    if (mesh_.through_counts.empty() && dead_end(next)) return;  // else the exits are ordered
     const Portal& p = portal(k);
     const double len = p.length();
     if (lo * len <= in_.tol) lo = 0.0;
@@ -273,10 +292,9 @@ class IntervalSearch {
       }
       it->second = g;
     }
-    for (int pi : mesh_.portals_of(n.next)) {
-      if (pi == n.portal) continue;
-      emit(root_id, root, g, pi, 0.0, 1.0, portal(pi).other(n.next), index);
-    }
+    for_each_exit(n.next, [&](int pi) {
+      if (pi != n.portal) emit(root_id, root, g, pi, 0.0, 1.0, portal(pi).other(n.next), index);
+    });
   }
 
   // Whether the part [lo, hi] of portal p is (within tolerance) the single point x.
@@ -287,6 +305,9 @@ class IntervalSearch {
   void expand(int index) {
     ++stats_.nodes_expanded;
     const Node n = nodes_[static_cast<std::size_t>(index)];
+    // The far cell's portals are read below, in a loop whose loads would otherwise miss the
+    // cache one after another.
+    for (int pi : mesh_.through_portals_of(n.next)) __builtin_prefetch(&portal(pi));
     const Portal& q = portal(n.portal);
     const Vec2 a = q.point(n.lo);
     const Vec2 b = q.point(n.hi);
@@ -319,8 +340,8 @@ class IntervalSearch {
     const int l_id = a_right ? b_id : a_id;
     const bool turn_r = (a_right ? a_corner : b_corner) && claim_root(r_id, g_r);
     const bool turn_l = (a_right ? b_corner : a_corner) && claim_root(l_id, g_l);
-    for (int pi : mesh_.portals_of(n.next)) {
-      if (pi == n.portal) continue;
+    for_each_exit(n.next, [&](int pi) {
+      if (pi == n.portal) return;
       const Portal& p = portal(pi);
       const int next = p.other(n.next);
       const double r0 = cross(dr, p.end0 - n.root);  // >= 0: on the cone's side of the right ray
@@ -357,7 +378,7 @@ class IntervalSearch {
         keep_non_negative(lo, hi, l0, l1, 0.0);
         if (lo <= hi && !only_point(p, lo, hi, l)) emit(l_id, l, g_l, pi, lo, hi, next, index);
       }
-    }
+    });
   }
 
   SearchPath finish(int last) {

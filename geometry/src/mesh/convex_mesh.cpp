@@ -1,5 +1,7 @@
 #include "cellfly/geometry/convex_mesh.hpp"
 
+#include <algorithm>
+
 namespace cellfly::geometry {
 
 void ConvexMesh::index_portals(std::size_t cells) {
@@ -15,6 +17,18 @@ void ConvexMesh::index_portals(std::size_t cells) {
     for (int c : {portals[k].cell_a, portals[k].cell_b}) {
       portal_ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<int>(k);
     }
+  }
+}
+
+void ConvexMesh::order_dead_ends_last() {
+  through_counts.assign(cell_count(), 0);
+  for (std::size_t c = 0; c < cell_count(); ++c) {
+    const auto cell = static_cast<int>(c);
+    const auto b = portal_ids.begin() + portal_offsets[c];
+    const auto e = portal_ids.begin() + portal_offsets[c + 1];
+    const auto through = std::stable_partition(
+        b, e, [&](int k) { return portals_of(portals[static_cast<std::size_t>(k)].other(cell)).size() > 1; });
+    through_counts[c] = static_cast<int>(through - b);
   }
 }
 

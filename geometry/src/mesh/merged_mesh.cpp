@@ -103,6 +103,7 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
     out.mesh.portals.push_back(p);
   }
   out.mesh.index_portals(static_cast<std::size_t>(count));
+  out.mesh.order_dead_ends_last();
   return out;
 }
 

@@ -36,6 +36,7 @@ struct ConvexMesh {
   std::vector<Portal> portals;
   std::vector<int> portal_offsets;  ///< portals of cell c: portal_ids[offsets[c] .. offsets[c+1])
   std::vector<int> portal_ids;
+  std::vector<int> through_counts;  ///< after order_dead_ends_last: portals of c into cells with another portal
 
   [[nodiscard]] std::size_t cell_count() const { return portal_offsets.empty() ? 0 : portal_offsets.size() - 1; }
   [[nodiscard]] std::span<const int> portals_of(int cell) const {
@@ -43,10 +44,20 @@ struct ConvexMesh {
     const auto e = static_cast<std::size_t>(portal_offsets[static_cast<std::size_t>(cell) + 1]);
     return {portal_ids.data() + b, e - b};
   }
+  /// The first portals of c's row: those into cells that have another portal (a path entering a
+  /// cell with a single portal could only come back out the same way). The whole row until
+  /// order_dead_ends_last has run.
+  [[nodiscard]] std::span<const int> through_portals_of(int cell) const {
+    const std::span<const int> row = portals_of(cell);
+    return through_counts.empty() ? row : row.first(static_cast<std::size_t>(through_counts[static_cast<std::size_t>(cell)]));
+  }
   /// Fills the rows from `portals` (in portal order) for `cells` cells.
   void index_portals(std::size_t cells);
+  /// Puts each row's portals into dead-end cells last and counts the others (through_counts).
+  void order_dead_ends_last();
   [[nodiscard]] std::size_t memory_bytes() const {
-    return portals.capacity() * sizeof(Portal) + (portal_offsets.capacity() + portal_ids.capacity()) * sizeof(int);
+    return portals.capacity() * sizeof(Portal) +
+           (portal_offsets.capacity() + portal_ids.capacity() + through_counts.capacity()) * sizeof(int);
   }
 };
 
