@@ -62,7 +62,9 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav)
       mesh_grid_(mesh_boxes(nav_), length_tolerance(disks)),
       component_(components(dec_)),
       uav_(uav),
-      tol_(length_tolerance(disks)) {}
+      tol_(length_tolerance(disks)),
+      every_end_numbered_(std::all_of(search_mesh_.mesh.portals.begin(), search_mesh_.mesh.portals.end(),
+                                      [](const geometry::Portal& p) { return p.vertex0 >= 0 && p.vertex1 >= 0; })) {}
 
 GlobalNetwork::GlobalNetwork(const Scenario& scenario) : GlobalNetwork(scenario.disks(), scenario.uav) {}
 
@@ -184,6 +186,7 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
   detail::SearchInput in;
   in.mesh = &search_mesh_.mesh;
   in.vertex_count = nav_.vertices.size();
+  in.every_end_numbered = every_end_numbered_;
   in.start = start;
   in.goal = goal;
   in.tol = tol_;

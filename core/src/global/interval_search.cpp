@@ -129,7 +129,7 @@ class IntervalSearch {
         nodes_(ws_.nodes),
         open_(ws_.heap),
         vertex_ids_(static_cast<int>(in.vertex_count)) {
-    ws_.begin(in.vertex_count + 2 * mesh_.portals.size());
+    ws_.begin(in.vertex_count + (in.every_end_numbered ? 0 : 2 * mesh_.portals.size()));
     for (int c : in_.goal_cells) {
       const auto row = mesh_.portals_of(c);
       if (row.size() == 1) goal_entries_.push_back(row[0]);

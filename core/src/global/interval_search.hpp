@@ -18,6 +18,7 @@ struct SearchInput {
   std::vector<int> start_cells;
   std::vector<int> goal_cells;
   std::size_t vertex_count = 0;     ///< corner ids of the mesh's portals are below this
+  bool every_end_numbered = false;  ///< no portal end lacks a corner id (smaller per-query storage)
   double tol = 1e-9;                ///< length tolerance of the predicates
   std::size_t max_nodes = 4000000;  ///< LimitError beyond (about 300 MB of nodes)
 };

@@ -65,6 +65,7 @@ class GlobalNetwork {
   std::vector<int> component_;
   UavParams uav_;
   double tol_ = 0.0;  // length tolerance of the predicates, metres
+  bool every_end_numbered_ = false;  // every search-mesh portal end has a corner id
 
   // The search mesh's cells holding p (merged from the navigation mesh's).
   [[nodiscard]] std::vector<int> search_cells_at(const Vec2& p) const;
