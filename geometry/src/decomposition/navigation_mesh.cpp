@@ -18,7 +18,6 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace cellfly::geometry {
 
@@ -48,12 +47,17 @@ long long chord_key(int a, int b) { return (static_cast<long long>(a) << 32) | s
 
 // Nesting levels by flood fill from the infinite face; crossing a constraint adds one,
 // except a doubled chord (two arcs over the same chord, a flat piece of the domain).
-void mark_levels(Cdt& cdt, const std::unordered_set<long long>& doubled) {
+// `doubled`: sorted chord keys.
+bool is_doubled(const std::vector<long long>& doubled, long long key) {
+  return !doubled.empty() && std::binary_search(doubled.begin(), doubled.end(), key);
+}
+
+void mark_levels(Cdt& cdt, const std::vector<long long>& doubled) {
   auto crosses = [&](const Cdt::Edge& e) {
     if (!cdt.is_constrained(e)) return false;
     const int a = e.first->vertex(Cdt::ccw(e.second))->info();
     const int b = e.first->vertex(Cdt::cw(e.second))->info();
-    return !doubled.contains(chord_key(std::min(a, b), std::max(a, b)));
+    return !is_doubled(doubled, chord_key(std::min(a, b), std::max(a, b)));
   };
   std::deque<Cdt::Face_handle> border{cdt.infinite_face()};
   cdt.infinite_face()->info().level = 0;
@@ -183,13 +187,16 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
     a.from = alias[static_cast<std::size_t>(a.from)];
     a.to = alias[static_cast<std::size_t>(a.to)];
   }
-  std::unordered_map<long long, int> chord_count;
+  // Chords that two arcs share (sorted keys).
+  std::vector<long long> chords;
+  chords.reserve(arcs.size());
   for (const Arc& a : arcs) {
-    if (a.from != a.to) ++chord_count[chord_key(std::min(a.from, a.to), std::max(a.from, a.to))];
+    if (a.from != a.to) chords.push_back(chord_key(std::min(a.from, a.to), std::max(a.from, a.to)));
   }
-  std::unordered_set<long long> doubled;
-  for (const auto& [key, count] : chord_count) {
-    if (count > 1) doubled.insert(key);
+  std::sort(chords.begin(), chords.end());
+  std::vector<long long> doubled;
+  for (std::size_t k = 1; k < chords.size(); ++k) {
+    if (chords[k] == chords[k - 1] && (doubled.empty() || doubled.back() != chords[k])) doubled.push_back(chords[k]);
   }
   try {
     for (const Arc& a : arcs) {
@@ -283,7 +290,7 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
     cell.pts[1] = mesh.vertices[static_cast<std::size_t>(a.to)];
     mesh.cells.push_back(cell);
     const long long key = chord_key(std::min(a.from, a.to), std::max(a.from, a.to));
-    if (doubled.contains(key)) {
+    if (is_doubled(doubled, key)) {
       const auto [it, first] = open_double.try_emplace(key, index);
       if (!first) add_portal(it->second, index, a.from, a.to);
       continue;

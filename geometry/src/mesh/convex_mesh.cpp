@@ -22,13 +22,23 @@ void ConvexMesh::index_portals(std::size_t cells) {
 
 void ConvexMesh::order_dead_ends_last() {
   through_counts.assign(cell_count(), 0);
+  std::vector<int> dead;
   for (std::size_t c = 0; c < cell_count(); ++c) {
     const auto cell = static_cast<int>(c);
     const auto b = portal_ids.begin() + portal_offsets[c];
     const auto e = portal_ids.begin() + portal_offsets[c + 1];
-    const auto through = std::stable_partition(
-        b, e, [&](int k) { return portals_of(portals[static_cast<std::size_t>(k)].other(cell)).size() > 1; });
-    through_counts[c] = static_cast<int>(through - b);
+    // Order kept within each part (std::stable_partition would allocate once per row).
+    dead.clear();
+    auto out = b;
+    for (auto it = b; it != e; ++it) {
+      if (portals_of(portals[static_cast<std::size_t>(*it)].other(cell)).size() > 1) {
+        *out++ = *it;
+      } else {
+        dead.push_back(*it);
+      }
+    }
+    through_counts[c] = static_cast<int>(out - b);
+    std::copy(dead.begin(), dead.end(), out);
   }
 }
 
