@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "cellfly/core/scenario_error.hpp"
+#include "cellfly/geometry/huge_pages.hpp"
 #include "cellfly/geometry/segment_disk.hpp"
 
 namespace cellfly::core::global::detail {
@@ -101,7 +102,12 @@ struct Workspace {
 
   void begin(std::size_t ids) {
     if (roots.size() < ids) {
+      if (roots.capacity() < ids) geometry::reserve_in_huge_pages(roots, ids);
       roots.assign(ids, RootBest{0.0, 0});
+      if (nodes.capacity() == 0) {  // growth by doubling would touch fresh 4 KiB pages all the way
+        geometry::reserve_in_huge_pages(nodes, std::size_t{1} << 20);
+        geometry::reserve_in_huge_pages(heap, std::size_t{1} << 18);
+      }
       stamp = 0;
     }
     if (++stamp == 0) {  // wrapped around: forget every stamp

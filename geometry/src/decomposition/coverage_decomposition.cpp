@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "cellfly/geometry/circle_intersection.hpp"
+#include "cellfly/geometry/huge_pages.hpp"
 
 namespace cellfly::geometry {
 
@@ -226,7 +227,7 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
     const auto [ya, yb] = stations_of(y);
     return std::make_pair(std::min(xa, xb), std::max(xa, xb)) < std::make_pair(std::min(ya, yb), std::max(ya, yb));
   });
-  out.portals.reserve(3 * sites.size());
+  reserve_in_huge_pages(out.portals, 3 * sites.size());
   for (const Regular::Edge& e : edges) {
     const Regular::Face_handle f = e.first;
     const int i = e.second;

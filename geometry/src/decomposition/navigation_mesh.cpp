@@ -19,6 +19,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "cellfly/geometry/huge_pages.hpp"
+
 namespace cellfly::geometry {
 
 namespace {
@@ -211,8 +213,8 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
   auto vertex_id = [&](Cdt::Face_handle f, int i) { return f->vertex(i)->info(); };
   std::vector<std::pair<long long, int>> chord_side;  // chord -> the domain triangle along it
   chord_side.reserve(arcs.size());
-  mesh.cells.reserve(2 * cdt.number_of_faces() / 2 + arcs.size() + disk_stations.size() + 1);
-  mesh.portals.reserve(3 * cdt.number_of_faces() / 2 + arcs.size() + 1);
+  reserve_in_huge_pages(mesh.cells, 2 * cdt.number_of_faces() / 2 + arcs.size() + disk_stations.size() + 1);
+  reserve_in_huge_pages(mesh.portals, 3 * cdt.number_of_faces() / 2 + arcs.size() + 1);
   if (cdt.dimension() == 2) {
     for (Cdt::Face_handle f : cdt.finite_face_handles()) {
       if (f->info().level % 2 != 1) continue;

@@ -2,6 +2,7 @@
 
 #include <numeric>
 
+#include "cellfly/geometry/huge_pages.hpp"
 #include "cellfly/geometry/vec2.hpp"
 
 namespace cellfly::geometry {
@@ -40,7 +41,7 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
   // Each polygon's counter-clockwise cycle, at its root: points [start, start + size) of a
   // pool that merged cycles are appended to (one allocation for them all).
   std::vector<Vec2> pool;
-  pool.reserve(6 * n);
+  reserve_in_huge_pages(pool, 6 * n);
   std::vector<std::size_t> start(n, 0);
   std::vector<std::size_t> size(n, 0);
   for (std::size_t c = 0; c < n; ++c) {
@@ -93,7 +94,7 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
     if (id[root] < 0) id[root] = count++;
     out.cell_of[c] = id[root];
   }
-  out.mesh.portals.reserve(nav.portals.size());
+  reserve_in_huge_pages(out.mesh.portals, nav.portals.size());
   for (std::size_t k = 0; k < nav.portals.size(); ++k) {
     if (removed[k]) continue;
     Portal p = nav.portals[k];
