@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <stdexcept>
 
 #include "cellfly/core/path_result.hpp"
+#include "cellfly/geometry/disjoint_sets.hpp"
 #include "cellfly/geometry/segment_disk.hpp"
 #include "interval_search.hpp"
 #include "power_walk.hpp"
@@ -14,22 +14,12 @@ namespace cellfly::core::global {
 
 namespace {
 
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[static_cast<std::size_t>(i)] != i) {
-    parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-    i = parent[static_cast<std::size_t>(i)];
-  }
-  return i;
-}
-
 std::vector<int> components(const geometry::CoverageDecomposition& dec) {
-  std::vector<int> parent(dec.station_count());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const geometry::Portal& p : dec.portals) {
-    parent[static_cast<std::size_t>(find_root(parent, p.cell_a))] = find_root(parent, p.cell_b);
-  }
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = find_root(parent, static_cast<int>(i));
-  return parent;
+  geometry::DisjointSets parts(dec.station_count());
+  for (const geometry::Portal& p : dec.portals) parts.join_into(p.cell_a, p.cell_b);
+  std::vector<int> component(dec.station_count());
+  for (std::size_t i = 0; i < component.size(); ++i) component[i] = parts.find(static_cast<int>(i));
+  return component;
 }
 
 double length_tolerance(const std::vector<Disk>& disks) {

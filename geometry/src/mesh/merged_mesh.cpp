@@ -1,21 +1,14 @@
 #include "cellfly/geometry/merged_mesh.hpp"
 
-#include <numeric>
+#include <utility>
 
+#include "cellfly/geometry/disjoint_sets.hpp"
 #include "cellfly/geometry/huge_pages.hpp"
 #include "cellfly/geometry/vec2.hpp"
 
 namespace cellfly::geometry {
 
 namespace {
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[static_cast<std::size_t>(i)] != i) {
-    parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-    i = parent[static_cast<std::size_t>(i)];
-  }
-  return i;
-}
 
 // Position of the directed edge from -> to in a counter-clockwise cycle of n points, or -1.
 int edge_at(const Vec2* cycle, std::size_t n, const Vec2& from, const Vec2& to) {
@@ -36,8 +29,7 @@ bool left_turn(const Vec2& prev, const Vec2& at, const Vec2& next) {
 
 MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners) {
   const std::size_t n = nav.cells.size();
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets polygon(n);  // triangles -> the polygon they have merged into
   // Each polygon's counter-clockwise cycle, at its root: points [start, start + size) of a
   // pool that merged cycles are appended to (one allocation for them all).
   std::vector<Vec2> pool;
@@ -57,8 +49,8 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
         nav.cells[static_cast<std::size_t>(p.cell_b)].kind != NavigationMesh::Kind::Triangle || p.end0 == p.end1) {
       continue;
     }
-    auto a = static_cast<std::size_t>(find_root(parent, p.cell_a));
-    auto b = static_cast<std::size_t>(find_root(parent, p.cell_b));
+    auto a = static_cast<std::size_t>(polygon.find(p.cell_a));
+    auto b = static_cast<std::size_t>(polygon.find(p.cell_b));
     if (a == b || size[a] + size[b] - 2 > max_corners) continue;
     // The edge runs u -> v counter-clockwise in polygon a and v -> u in polygon b.
     int i = edge_at(pool.data() + start[a], size[a], p.end0, p.end1);
@@ -79,7 +71,7 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
     const std::size_t merged = pool.size();
     for (std::size_t s = 1; s <= na; ++s) pool.push_back(A(s));  // v, a_next, ..., a_prev, u
     for (std::size_t s = 2; s < nb; ++s) pool.push_back(B(s));   // b_next, ..., b_prev
-    parent[b] = static_cast<int>(a);
+    polygon.join_into(static_cast<int>(b), static_cast<int>(a));
     start[a] = merged;
     size[a] = na + nb - 2;
     removed[k] = 1;
@@ -90,7 +82,7 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
   std::vector<int> id(n, -1);
   int count = 0;
   for (std::size_t c = 0; c < n; ++c) {
-    const auto root = static_cast<std::size_t>(find_root(parent, static_cast<int>(c)));
+    const auto root = static_cast<std::size_t>(polygon.find(static_cast<int>(c)));
     if (id[root] < 0) id[root] = count++;
     out.cell_of[c] = id[root];
   }
