@@ -201,8 +201,8 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
 }
 
 std::size_t GlobalNetwork::memory_bytes() const {
-  return dec_.memory_bytes() + nav_.memory_bytes() + search_mesh_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
-         component_.capacity() * sizeof(int);
+  return dec_.memory_bytes() + nav_.memory_bytes() + search_mesh_.memory_bytes() + power_grid_.memory_bytes() +
+         mesh_grid_.memory_bytes() + component_.capacity() * sizeof(int);
 }
 
 }  // namespace cellfly::core::global

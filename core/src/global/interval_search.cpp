@@ -101,13 +101,13 @@ struct Workspace {
   std::vector<OpenEntry> heap;
 
   void begin(std::size_t ids) {
+    if (nodes.capacity() == 0) {  // growth by doubling would touch fresh 4 KiB pages all the way
+      geometry::reserve_in_huge_pages(nodes, std::size_t{1} << 20);
+      geometry::reserve_in_huge_pages(heap, std::size_t{1} << 18);
+    }
     if (roots.size() < ids) {
       if (roots.capacity() < ids) geometry::reserve_in_huge_pages(roots, ids);
       roots.assign(ids, RootBest{0.0, 0});
-      if (nodes.capacity() == 0) {  // growth by doubling would touch fresh 4 KiB pages all the way
-        geometry::reserve_in_huge_pages(nodes, std::size_t{1} << 20);
-        geometry::reserve_in_huge_pages(heap, std::size_t{1} << 18);
-      }
       stamp = 0;
     }
     if (++stamp == 0) {  // wrapped around: forget every stamp
@@ -144,11 +144,11 @@ class IntervalSearch {
 
   SearchPath run() {
     for (int c : in_.start_cells) {
-      for (int pi : mesh_.portals_of(c)) {
+      for_each_exit(c, [&](int pi) {
         const Portal& p = portal(pi);
-        if (geometry::point_segment_distance(in_.start, p.end0, p.end1) <= in_.tol || dead_end(p.other(c))) continue;
+        if (geometry::point_segment_distance(in_.start, p.end0, p.end1) <= in_.tol) return;  // the start is on it
         emit(-1, in_.start, 0.0, pi, 0.0, 1.0, p.other(c), -1);
-      }
+      });
     }
     push_all();
     while (!open_.empty()) {
@@ -208,6 +208,12 @@ class IntervalSearch {
   // out, or into a goal cell.
   template <class F>
   void for_each_exit(int cell, F&& f) const {
+    if (mesh_.through_counts.empty()) {  // rows not ordered at preprocessing: filter them here
+      for (int pi : mesh_.portals_of(cell)) {
+        if (!dead_end(portal(pi).other(cell))) f(pi);
+      }
+      return;
+    }
     for (int pi : mesh_.through_portals_of(cell)) f(pi);
     for (int pi : goal_entries_) {
       const Portal& p = portal(pi);
@@ -253,7 +259,6 @@ class IntervalSearch {
   }
 
   void emit(int root_id, const Vec2& root, double g, int k, double lo, double hi, int next, int parent) {
-    if (mesh_.through_counts.empty() && dead_end(next)) return;  // else the exits are ordered
     const Portal& p = portal(k);
     const double len = p.length();
     if (lo * len <= in_.tol) lo = 0.0;

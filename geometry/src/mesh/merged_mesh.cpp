@@ -42,9 +42,7 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
     size[c] = 3;
     pool.insert(pool.end(), nav.cells[c].pts.begin(), nav.cells[c].pts.end());
   }
-  std::vector<char> removed(nav.portals.size(), 0);
-  for (std::size_t k = 0; k < nav.portals.size(); ++k) {
-    const Portal& p = nav.portals[k];
+  for (const Portal& p : nav.portals) {
     if (nav.cells[static_cast<std::size_t>(p.cell_a)].kind != NavigationMesh::Kind::Triangle ||
         nav.cells[static_cast<std::size_t>(p.cell_b)].kind != NavigationMesh::Kind::Triangle || p.end0 == p.end1) {
       continue;
@@ -74,7 +72,6 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
     polygon.join_into(static_cast<int>(b), static_cast<int>(a));
     start[a] = merged;
     size[a] = na + nb - 2;
-    removed[k] = 1;
   }
 
   MergedMesh out;
@@ -87,13 +84,10 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
     out.cell_of[c] = id[root];
   }
   reserve_in_huge_pages(out.mesh.portals, nav.portals.size());
-  for (std::size_t k = 0; k < nav.portals.size(); ++k) {
-    if (removed[k]) continue;
-    Portal p = nav.portals[k];
+  for (Portal p : nav.portals) {
     p.cell_a = out.cell_of[static_cast<std::size_t>(p.cell_a)];
     p.cell_b = out.cell_of[static_cast<std::size_t>(p.cell_b)];
-    if (p.cell_a == p.cell_b) continue;  // inside one convex polygon (not expected)
-    out.mesh.portals.push_back(p);
+    if (p.cell_a != p.cell_b) out.mesh.portals.push_back(p);  // else removed by a merge
   }
   out.mesh.index_portals(static_cast<std::size_t>(count));
   out.mesh.order_dead_ends_last();
