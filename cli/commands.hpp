@@ -11,5 +11,6 @@ void add_verify_command(CLI::App& app);
 void add_tradeoff_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
+void add_generate_command(CLI::App& app);
 
 }  // namespace cellfly::cli

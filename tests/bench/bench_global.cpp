@@ -16,7 +16,6 @@
 #include <cstring>
 #include <ctime>
 #include <functional>
-#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -24,6 +23,7 @@
 #include <vector>
 
 #include "cellfly/core/generators/instance_generator.hpp"
+#include "cellfly/core/generators/query_generator.hpp"
 #include "cellfly/core/generators/rng.hpp"
 #include "cellfly/core/global/global_network.hpp"
 #include "cellfly/core/planner_registry.hpp"
@@ -108,62 +108,6 @@ LayoutOptions layout(const std::string& name, std::size_t stations) {
   return o;
 }
 
-std::size_t any_station(const Scenario& sc, Rng& rng) {
-  return std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(sc.stations.size())),
-                  sc.stations.size() - 1);
-}
-
-// A uniform point of station i's disk.
-Vec2 point_in_disk(const Scenario& sc, std::size_t i, Rng& rng) {
-  const double r = std::sqrt(rng.uniform()) * sc.stations[i].radius;
-  const double a = rng.uniform(0.0, 2.0 * std::numbers::pi);
-  return Vec2(sc.stations[i].position + r * Vec2(std::cos(a), std::sin(a)));
-}
-
-// Query pairs on one network, drawn like generate_instance's start and goal: covered points
-// (a random station, then a uniform point of its disk), the goal at least half the layout's
-// diagonal from the start when such a point is found in 64 tries.
-std::vector<Query> query_pairs(const Scenario& sc, std::size_t count) {
-  Rng rng(kQuerySeed);
-  auto covered = [&] { return point_in_disk(sc, any_station(sc, rng), rng); };
-  Vec2 lo = sc.stations.front().position;
-  Vec2 hi = lo;
-  for (const Station& s : sc.stations) {
-    lo = lo.cwiseMin(s.position);
-    hi = hi.cwiseMax(s.position);
-  }
-  const double wanted = 0.5 * (hi - lo).norm();
-  std::vector<Query> pairs;
-  while (pairs.size() < count) {
-    const Vec2 s = covered();
-    Vec2 t = covered();
-    for (int k = 0; k < 64 && (t - s).norm() < wanted; ++k) {
-      const Vec2 c = covered();
-      if ((c - s).norm() > (t - s).norm()) t = c;
-    }
-    pairs.push_back({s, t});
-  }
-  return pairs;
-}
-
-// Mission-length query pairs: covered points whose distance lies in [near, far] metres (a
-// UAV's mission, not a crossing of the whole network).
-std::vector<Query> mission_pairs(const Scenario& sc, std::size_t count, double near, double far) {
-  Rng rng(kQuerySeed + 1);
-  std::vector<Query> pairs;
-  while (pairs.size() < count) {
-    const Vec2 s = point_in_disk(sc, any_station(sc, rng), rng);
-    for (int tries = 0; tries < 100000; ++tries) {
-      const std::size_t j = any_station(sc, rng);
-      const double d = (sc.stations[j].position - s).norm();
-      if (d < near || d > far) continue;
-      pairs.push_back({s, point_in_disk(sc, j, rng)});
-      break;
-    }
-  }
-  return pairs;
-}
-
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
@@ -173,7 +117,8 @@ double percentile(std::vector<double> v, double p) {
 // One network: preprocessing, memory, and `count` queries on it.
 std::string scale_row(const std::string& name, std::size_t stations, std::size_t count, bool missions = false) {
   const Scenario sc = generate_instance(layout(name, stations), kNetworkSeed);
-  const std::vector<Query> pairs = missions ? mission_pairs(sc, count, 10000.0, 30000.0) : query_pairs(sc, count);
+  const std::vector<Query> pairs =
+      missions ? mission_queries(sc, count, 10000.0, 30000.0, kQuerySeed + 1) : crossing_queries(sc, count, kQuerySeed);
   const double rss_before = peak_rss_mb();
   const double t0 = cpu_seconds();
   const global::GlobalNetwork net(sc);
