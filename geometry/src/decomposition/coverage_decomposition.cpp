@@ -11,6 +11,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -221,14 +222,18 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
   auto stations_of = [](const Regular::Edge& e) {
     return std::make_pair(e.first->vertex(Regular::ccw(e.second))->info(), e.first->vertex(Regular::cw(e.second))->info());
   };
-  std::vector<Regular::Edge> edges(rt.finite_edges().begin(), rt.finite_edges().end());
-  std::sort(edges.begin(), edges.end(), [&](const Regular::Edge& x, const Regular::Edge& y) {
-    const auto [xa, xb] = stations_of(x);
-    const auto [ya, yb] = stations_of(y);
-    return std::make_pair(std::min(xa, xb), std::max(xa, xb)) < std::make_pair(std::min(ya, yb), std::max(ya, yb));
-  });
+  // Each pair of stations has at most one edge: sort by the pair, read once per edge.
+  std::vector<std::pair<std::uint64_t, Regular::Edge>> keyed;
+  keyed.reserve(3 * sites.size());
+  for (const Regular::Edge& e : rt.finite_edges()) {
+    const auto [a, b] = stations_of(e);
+    keyed.emplace_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
+                           static_cast<std::uint32_t>(std::max(a, b)),
+                       e);
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   reserve_in_huge_pages(out.portals, 3 * sites.size());
-  for (const Regular::Edge& e : edges) {
+  for (const auto& [key, e] : keyed) {
     const Regular::Face_handle f = e.first;
     const int i = e.second;
     auto [a, b] = stations_of(e);
