@@ -1,11 +1,12 @@
 // Any-angle interval search over the portals of a mesh of convex cells, in the manner of
-// Polyanya (Cui, Harabor, Grastien, IJCAI 2017), with cells whose walls may be circle arcs.
-// Why it is exact: docs/global.md.
+// Polyanya (Cui, Harabor, Grastien, IJCAI 2017), with cells whose walls may be circle arcs, run
+// from both ends at once. Why it is exact: docs/global.md.
 #include "interval_search.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <unordered_map>
 
@@ -26,12 +27,13 @@ struct Node {
   Vec2 root;
   double lo = 0.0;
   double hi = 1.0;
-  double g = 0.0;  // path length start -> root
-  double f = 0.0;  // g + lower bound root -> interval -> goal
-  int root_id = -1;  // -1 for the start (see corner_id)
+  double g = 0.0;  // path length origin -> root
+  double f = 0.0;  // the key: g + a lower bound on root -> interval, plus the potential there
+  int root_id = -1;  // -1 for the origin (see corner_id)
   int portal = -1;
   int next = -1;
   int parent = -1;
+  int link = -1;  // the previous node this search made on the same portal
 };
 
 struct OpenEntry {
@@ -119,59 +121,132 @@ struct Workspace {
   }
 };
 
-Workspace& workspace() {
-  thread_local Workspace ws;
-  return ws;
+// One per direction of the search.
+Workspace& workspace(int side) {
+  thread_local Workspace ws[2];
+  return ws[side];
 }
 
+// The latest node each direction made on each portal (each node links to the one before it),
+// in one entry: one read serves a node's own list and the other direction's.
+struct PortalHeads {
+  int last[2];
+  std::uint32_t stamp;
+};
+struct PortalIndex {
+  std::vector<PortalHeads> heads;
+  std::uint32_t stamp = 0;
+  void begin(std::size_t portals) {
+    if (heads.size() < portals) {
+      if (heads.capacity() < portals) geometry::reserve_in_huge_pages(heads, portals);
+      heads.assign(portals, PortalHeads{{-1, -1}, 0});
+      stamp = 0;
+    }
+    if (++stamp == 0) {
+      for (PortalHeads& h : heads) h.stamp = 0;
+      stamp = 1;
+    }
+  }
+  PortalHeads& at(int k) {
+    PortalHeads& h = heads[static_cast<std::size_t>(k)];
+    if (h.stamp != stamp) h = {{-1, -1}, stamp};
+    return h;
+  }
+};
+PortalIndex& portal_index() {
+  thread_local PortalIndex index;
+  return index;
+}
+
+// The best path found so far through a portal that both directions reached: the forward
+// node, the backward node, and where the path crosses the portal (a bend unless straight).
+struct Meeting {
+  double length = std::numeric_limits<double>::infinity();
+  int forward = -1;
+  int backward = -1;
+  Vec2 point{0.0, 0.0};
+  bool straight = true;
+};
+
+// One direction of the search: forward from the start (side 0) or backward from the goal
+// (side 1). Its key for a node is g + a lower bound on min over X in the interval of
+// |root X| + p(X), with the average potential p(X) = (|X target| - |X origin|) / 2, so that
+// the two directions may stop once their least keys add up to the best meeting.
 class IntervalSearch {
  public:
-  IntervalSearch(const SearchInput& in, QueryStats& stats)
+  IntervalSearch(const SearchInput& in, QueryStats& stats, int side, Meeting& meeting)
       : in_(in),
         mesh_(*in.mesh),
         stats_(stats),
         eps_g_(in.tol),
-        ws_(workspace()),
+        side_(side),
+        origin_(side == 0 ? in.start : in.goal),
+        target_(side == 0 ? in.goal : in.start),
+        origin_cells_(side == 0 ? in.start_cells : in.goal_cells),
+        target_cells_(side == 0 ? in.goal_cells : in.start_cells),
+        meeting_(meeting),
+        ws_(workspace(side)),
         nodes_(ws_.nodes),
         open_(ws_.heap),
         vertex_ids_(static_cast<int>(in.vertex_count)) {
     ws_.begin(in.vertex_count + (in.every_end_numbered ? 0 : 2 * mesh_.portals.size()));
-    for (int c : in_.goal_cells) {
+    for (int c : target_cells_) {
       const auto row = mesh_.portals_of(c);
-      if (row.size() == 1) goal_entries_.push_back(row[0]);
+      if (row.size() == 1) target_entries_.push_back(row[0]);
     }
   }
 
-  SearchPath run() {
-    for (int c : in_.start_cells) {
+  [[nodiscard]] std::size_t open_size() const { return open_.size(); }
+  // The other direction, whose nodes this one meets.
+  void set_opposite(const IntervalSearch* other) { opposite_ = other; }
+
+  // The origin's nodes: every portal out of its cells, whole.
+  void seed() {
+    for (int c : origin_cells_) {
       for_each_exit(c, [&](int pi) {
         const Portal& p = portal(pi);
-        if (geometry::point_segment_distance(in_.start, p.end0, p.end1) <= in_.tol) return;  // the start is on it
-        emit(-1, in_.start, 0.0, pi, 0.0, 1.0, p.other(c), -1);
+        if (geometry::point_segment_distance(origin_, p.end0, p.end1) <= in_.tol) return;  // the origin is on it
+        emit(-1, origin_, 0.0, pi, 0.0, 1.0, p.other(c), -1);
       });
     }
     push_all();
-    while (!open_.empty()) {
-      std::pop_heap(open_.begin(), open_.end(), OpenOrder());
-      const OpenEntry top = open_.back();
-      open_.pop_back();
-      const Node& n = nodes_[static_cast<std::size_t>(top.node)];
-      if (dominated(n)) {
-        ++stats_.nodes_pruned;
-        continue;
-      }
-      if (is_goal(n.next)) return finish(top.node);
-      // A node with a single successor is expanded at once (nothing else competes with it).
-      int current = top.node;
-      for (;;) {
-        fresh_.clear();
-        expand(current);
-        if (fresh_.size() != 1 || is_goal(nodes_[static_cast<std::size_t>(fresh_[0])].next)) break;
-        current = fresh_[0];
-      }
-      push_all();
+  }
+
+  // The least key on the open list (infinity when it is empty).
+  [[nodiscard]] double top_key() const {
+    return open_.empty() ? std::numeric_limits<double>::infinity() : open_.front().f;
+  }
+
+  // Expands the node with the least key (and at once any single successor it leads to).
+  void step() {
+    std::pop_heap(open_.begin(), open_.end(), OpenOrder());
+    const OpenEntry top = open_.back();
+    open_.pop_back();
+    if (dominated(nodes_[static_cast<std::size_t>(top.node)])) {
+      ++stats_.nodes_pruned;
+      return;
     }
-    return {};
+    // A node with a single successor is expanded at once (nothing else competes with it).
+    int current = top.node;
+    for (;;) {
+      fresh_.clear();
+      expand(current);
+      if (fresh_.size() != 1) break;
+      current = fresh_[0];
+    }
+    push_all();
+  }
+
+  // The roots of node k's chain, from k's own back to the origin.
+  void roots_to_origin(int k, std::vector<Vec2>& out) const {
+    int root_id = nodes_[static_cast<std::size_t>(k)].root_id;
+    out.push_back(nodes_[static_cast<std::size_t>(k)].root);
+    for (int j = nodes_[static_cast<std::size_t>(k)].parent; j >= 0; j = nodes_[static_cast<std::size_t>(j)].parent) {
+      const Node& n = nodes_[static_cast<std::size_t>(j)];
+      if (n.root_id == root_id) continue;
+      root_id = n.root_id;
+      out.push_back(n.root);
+    }
   }
 
  private:
@@ -179,13 +254,20 @@ class IntervalSearch {
   const geometry::ConvexMesh& mesh_;
   QueryStats& stats_;
   double eps_g_;
+  int side_;  // 0 forward, 1 backward
+  Vec2 origin_;
+  Vec2 target_;
+  const std::vector<int>& origin_cells_;
+  const std::vector<int>& target_cells_;
+  Meeting& meeting_;
+  const IntervalSearch* opposite_ = nullptr;
   Workspace& ws_;
   std::vector<Node>& nodes_;
   std::vector<OpenEntry>& open_;  // a binary heap (OpenOrder)
   int vertex_ids_ = 0;
   std::vector<int> fresh_;  // nodes made by the last expansion, not yet on the open list
   std::unordered_map<std::uint64_t, double> full_view_;  // (root, cell) expanded whole, with g
-  std::vector<int> goal_entries_;  // portals into goal cells that have no other portal
+  std::vector<int> target_entries_;  // portals into target cells that have no other portal
 
   // Slot of a corner id in the workspace: vertex ids first, then portal ends.
   [[nodiscard]] std::size_t slot(int id) const {
@@ -205,7 +287,7 @@ class IntervalSearch {
   }
 
   // Calls f(portal) for each portal a path may leave `cell` by: into a cell with another way
-  // out, or into a goal cell.
+  // out, or into a target cell.
   template <class F>
   void for_each_exit(int cell, F&& f) const {
     if (mesh_.through_counts.empty()) {  // rows not ordered at preprocessing: filter them here
@@ -215,17 +297,17 @@ class IntervalSearch {
       return;
     }
     for (int pi : mesh_.through_portals_of(cell)) f(pi);
-    for (int pi : goal_entries_) {
+    for (int pi : target_entries_) {
       const Portal& p = portal(pi);
       if (p.cell_a == cell || p.cell_b == cell) f(pi);
     }
   }
 
-  [[nodiscard]] bool is_goal(int cell) const {
-    return std::find(in_.goal_cells.begin(), in_.goal_cells.end(), cell) != in_.goal_cells.end();
+  [[nodiscard]] bool is_target(int cell) const {
+    return std::find(target_cells_.begin(), target_cells_.end(), cell) != target_cells_.end();
   }
   // A cell with one portal leads nowhere but back.
-  [[nodiscard]] bool dead_end(int cell) const { return mesh_.portals_of(cell).size() <= 1 && !is_goal(cell); }
+  [[nodiscard]] bool dead_end(int cell) const { return mesh_.portals_of(cell).size() <= 1 && !is_target(cell); }
 
   [[nodiscard]] bool dominated(const Node& n) const {
     if (n.root_id == -1) return false;
@@ -274,14 +356,54 @@ class IntervalSearch {
     n.lo = lo;
     n.hi = hi;
     n.g = g;
-    n.f = g + best_via(root, p.point(lo), p.point(hi), in_.goal).h;
+    n.f = g + remaining(root, p.point(lo), p.point(hi));
     n.root_id = root_id;
     n.portal = k;
     n.next = next;
     n.parent = parent;
+    PortalHeads& heads = portal_index().at(k);
+    n.link = heads.last[side_];
+    const int index = static_cast<int>(nodes_.size());
+    heads.last[side_] = index;
     nodes_.push_back(n);
-    fresh_.push_back(static_cast<int>(nodes_.size() - 1));
+    fresh_.push_back(index);
     ++stats_.nodes_generated;
+    if (heads.last[1 - side_] >= 0) meet(n, index, heads.last[1 - side_]);
+  }
+
+  // A lower bound on |root X| + p(X) for X on [a, b], with p(X) = (|X target| - |X origin|) / 2,
+  // from two bounds on |X origin|: |root origin| + |root X|, and the mean of the ends' ways
+  // |a origin| + |a X| and |b origin| + |b X| (which add up to |a origin| + |b origin| + |a b|).
+  [[nodiscard]] double remaining(const Vec2& root, const Vec2& a, const Vec2& b) const {
+    const double via = best_via(root, a, b, target_).h;  // least |root X| + |X target|
+    const double through_root = 0.5 * (via - (root - origin_).norm());
+    const double near = geometry::point_segment_distance(root, a, b);
+    const double through_ends = 0.5 * (via + near) - 0.25 * ((a - origin_).norm() + (b - origin_).norm() + (b - a).norm());
+    return std::max(through_root, through_ends);
+  }
+
+  // Joins node n with the other direction's nodes on the same portal, crossing it the other way.
+  void meet(const Node& n, int index, int first) {
+    const Portal& p = portal(n.portal);
+    const double slack = in_.tol / std::max(p.length(), in_.tol);
+    for (int j = first; j >= 0;) {
+      const Node& m = opposite_->nodes_[static_cast<std::size_t>(j)];
+      const int at = j;
+      j = m.link;
+      if (m.next == n.next) continue;
+      double lo = std::max(n.lo, m.lo);
+      double hi = std::min(n.hi, m.hi);
+      if (lo > hi + slack) continue;
+      if (lo > hi) lo = hi = 0.5 * (lo + hi);
+      const Via via = best_via(n.root, p.point(lo), p.point(hi), m.root);
+      const double length = n.g + m.g + via.h;
+      if (length >= meeting_.length) continue;
+      meeting_.length = length;
+      meeting_.forward = side_ == 0 ? index : at;
+      meeting_.backward = side_ == 0 ? at : index;
+      meeting_.point = via.point;
+      meeting_.straight = via.straight;
+    }
   }
 
   // Every portal of the node's next cell but its own, whole, seen from corner e.
@@ -391,40 +513,42 @@ class IntervalSearch {
       }
     });
   }
-
-  SearchPath finish(int last) {
-    const Node& final_node = nodes_[static_cast<std::size_t>(last)];
-    const Portal& fp = portal(final_node.portal);
-    const Via via = best_via(final_node.root, fp.point(final_node.lo), fp.point(final_node.hi), in_.goal);
-    SearchPath out;
-    out.found = true;
-    out.length = final_node.f;
-    out.bends.push_back(in_.goal);
-    if (!via.straight) out.bends.push_back(via.point);
-    // The roots along the chain, from the last back to the start.
-    int root_id = final_node.root_id;
-    out.bends.push_back(final_node.root);
-    for (int k = final_node.parent; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent) {
-      const Node& n = nodes_[static_cast<std::size_t>(k)];
-      if (n.root_id == root_id) continue;
-      root_id = n.root_id;
-      out.bends.push_back(n.root);
-    }
-    std::reverse(out.bends.begin(), out.bends.end());
-    // Drop repeated points (a zero-length turn keeps its root, a final turn may be at the root).
-    out.bends.erase(std::unique(out.bends.begin(), out.bends.end(),
-                                [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= in_.tol; }),
-                    out.bends.end());
-    if (out.bends.size() == 1) out.bends.push_back(in_.goal);  // start == goal
-    return out;
-  }
 };
 
 }  // namespace
 
 SearchPath interval_search(const SearchInput& input, QueryStats& stats) {
-  IntervalSearch search(input, stats);
-  return search.run();
+  Meeting meeting;
+  portal_index().begin(input.mesh->portals.size());
+  IntervalSearch forward(input, stats, 0, meeting);
+  IntervalSearch backward(input, stats, 1, meeting);
+  forward.set_opposite(&backward);
+  backward.set_opposite(&forward);
+  forward.seed();
+  backward.seed();
+  // While a path shorter than the best meeting exists, each direction holds an open node on
+  // it and the two keys add up to at most its length: stop once they add up to more. Either
+  // direction may be expanded; the one with the smaller open list keeps the work balanced.
+  for (;;) {
+    const double kf = forward.top_key();
+    const double kb = backward.top_key();
+    if (kf + kb >= meeting.length || std::isinf(kf) || std::isinf(kb)) break;
+    (forward.open_size() <= backward.open_size() ? forward : backward).step();
+  }
+  SearchPath out;
+  if (meeting.forward < 0) return out;
+  out.found = true;
+  out.length = meeting.length;
+  forward.roots_to_origin(meeting.forward, out.bends);
+  std::reverse(out.bends.begin(), out.bends.end());
+  if (!meeting.straight) out.bends.push_back(meeting.point);
+  backward.roots_to_origin(meeting.backward, out.bends);
+  // Drop repeated points (a zero-length turn keeps its root, a meeting may be at a root).
+  out.bends.erase(std::unique(out.bends.begin(), out.bends.end(),
+                              [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= input.tol; }),
+                  out.bends.end());
+  if (out.bends.size() == 1) out.bends.push_back(input.goal);  // start == goal
+  return out;
 }
 
 }  // namespace cellfly::core::global::detail

@@ -9,8 +9,10 @@
 namespace cellfly::core::global::detail {
 
 /// One start-goal search over a mesh of convex cells whose portal ends flagged as corners are
-/// the only places a path may bend. The start and goal cells are every cell whose closure
-/// contains the point; the caller has checked that a path exists.
+/// the only places a path may bend, run from the start and from the goal until the two meet
+/// on a portal in a way no open node can beat. The start and goal cells are every cell whose
+/// closure contains the point; the caller has checked that a path exists and that no one
+/// cell holds both points.
 struct SearchInput {
   const geometry::ConvexMesh* mesh = nullptr;
   Vec2 start{0.0, 0.0};
@@ -20,12 +22,12 @@ struct SearchInput {
   std::size_t vertex_count = 0;     ///< corner ids of the mesh's portals are below this
   bool every_end_numbered = false;  ///< no portal end lacks a corner id (smaller per-query storage)
   double tol = 1e-9;                ///< length tolerance of the predicates
-  std::size_t max_nodes = 4000000;  ///< LimitError beyond (about 300 MB of nodes)
+  std::size_t max_nodes = 4000000;  ///< LimitError beyond, in either direction (about 300 MB of nodes)
 };
 
 struct SearchPath {
   bool found = false;
-  double length = 0.0;       ///< the optimum (f of the goal node)
+  double length = 0.0;       ///< the optimum (the length of the best meeting)
   std::vector<Vec2> bends;   ///< start, the corners where the path bends, goal
 };
 

@@ -124,5 +124,37 @@ TEST(GlobalProperty, EndpointsAtCornersMatchVisibility) {
       4104, 300);
 }
 
+// Start and goal on the search mesh's own portals and inside its caps (cells with a single
+// portal, which the search enters only when they hold the start or the goal).
+TEST(GlobalProperty, EndpointsInCapsAndOnMeshPortalsMatchVisibility) {
+  cellfly::testing::check_seeded(
+      [] {
+        LayoutOptions o;
+        o.layout = *uniform_in(0, 2) == 0 ? Layout::Hex : Layout::Uniform;
+        o.stations = static_cast<std::size_t>(*uniform_in(2, 61));
+        o.isd = *uniform_in(600, 1001);
+        const Scenario sc = generate_instance(o, *uniform_in<std::uint64_t>(0, 1000000));
+        const GlobalNetwork net(sc);
+        const geometry::NavigationMesh& mesh = net.mesh();
+        if (mesh.portals.empty()) return;
+        auto pick = [&]() -> Vec2 {
+          if (*uniform_in(0, 2) == 0) {
+            const auto& p = mesh.portals[static_cast<std::size_t>(*uniform_in<std::size_t>(0, mesh.portals.size()))];
+            const double s = *uniform_in(0, 4) / 3.0;  // an end, a third, two thirds, the other end
+            return Vec2(p.end0 + s * (p.end1 - p.end0));
+          }
+          const auto& c = mesh.cells[static_cast<std::size_t>(*uniform_in<std::size_t>(0, mesh.cells.size()))];
+          if (c.kind != geometry::NavigationMesh::Kind::Cap) return c.pts[2];
+          // Halfway from the chord's midpoint to the arc, away from the centre.
+          const Vec2 m = 0.5 * (c.pts[0] + c.pts[1]);
+          const Vec2 out = m - c.pts[2];
+          const double d = out.norm();
+          return d > 0.0 ? Vec2(m + (0.5 * (c.radius - d) / d) * out) : m;
+        };
+        check_equal(sc.disks(), pick(), pick(), false);
+      },
+      4105, 400);
+}
+
 }  // namespace
 }  // namespace cellfly::core::global

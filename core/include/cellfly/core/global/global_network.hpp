@@ -15,7 +15,7 @@ namespace cellfly::core::global {
 /// What one query did (for benchmarks and tests).
 struct QueryStats {
   bool straight = false;     ///< answered by the straight segment, without search
-  long nodes_generated = 0;  ///< search nodes (root, interval) created
+  long nodes_generated = 0;  ///< search nodes (root, interval) created, both directions
   long nodes_expanded = 0;   ///< nodes whose successors were computed
   long nodes_pushed = 0;     ///< nodes put on the open list
   long nodes_pruned = 0;     ///< dropped as dominated (root reached more cheaply, or seen)
@@ -30,11 +30,12 @@ struct QueryStats {
 ///    vertices are all corners of the boundary, and merges its triangles into larger convex
 ///    polygons for the search (geometry::merge_convex_cells);
 ///  - builds point location for both.
-/// A query is an any-angle interval search over the navigation mesh's portals: search nodes
-/// are a root (start or corner) and an interval of a portal it sees; successors are projected
-/// through the convex next cell and turn only at corners; A* with the admissible distance
-/// root -> interval -> goal stops at the first goal cell taken off the open list, with the
-/// optimum. The path found is then walked through the power cells for its association.
+/// A query is an any-angle interval search over the navigation mesh's portals, from the start
+/// and from the goal at once: search nodes are a root (start, goal or corner) and an interval
+/// of a portal it sees; successors are projected through the convex next cell and turn only at
+/// corners; the two directions meet on portals both reach, and stop when their least keys
+/// (admissible, with the average potential of the two ends) add up to the best meeting, which
+/// is then the optimum. The path found is walked through the power cells for its association.
 class GlobalNetwork {
  public:
   explicit GlobalNetwork(const std::vector<Disk>& disks, UavParams uav = {});
