@@ -18,13 +18,15 @@ namespace cellfly::cli {
 
 namespace {
 
+const core::LayoutOptions kDefaults;  // the generator's defaults are the command's
+
 struct GenerateArgs {
   std::string layout = "uniform";
   std::size_t stations = 1000;
-  double radius = 500.0;
-  double isd = 800.0;
-  double jitter = 0.1;
-  double holes = 0.05;
+  double radius = kDefaults.radius;
+  double isd = kDefaults.isd;
+  double jitter = kDefaults.jitter;
+  double holes = kDefaults.hole_probability;
   double density = 2.0;
   double width = 0.0;
   double height = 0.0;
