@@ -48,13 +48,16 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav)
     : dec_(geometry::decompose_coverage(disks)),
       nav_(geometry::build_navigation_mesh(dec_)),
       search_mesh_(geometry::merge_convex_cells(nav_)),
+      bridges_(geometry::bridge_tree(search_mesh_.mesh)),
       power_grid_(disk_boxes(dec_), length_tolerance(disks)),
       mesh_grid_(mesh_boxes(nav_), length_tolerance(disks)),
       component_(components(dec_)),
       uav_(uav),
       tol_(length_tolerance(disks)),
       every_end_numbered_(std::all_of(search_mesh_.mesh.portals.begin(), search_mesh_.mesh.portals.end(),
-                                      [](const geometry::Portal& p) { return p.vertex0 >= 0 && p.vertex1 >= 0; })) {}
+                                      [](const geometry::Portal& p) { return p.vertex0 >= 0 && p.vertex1 >= 0; })) {
+  geometry::mark_bridges(bridges_, search_mesh_.mesh);
+}
 
 GlobalNetwork::GlobalNetwork(const Scenario& scenario) : GlobalNetwork(scenario.disks(), scenario.uav) {}
 
@@ -191,6 +194,22 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
       return finish(result);
     }
   }
+  // The components a shortest path may use: those on the bridge forest's path between the
+  // start's and the goal's.
+  thread_local std::vector<std::uint32_t> allowed;
+  thread_local std::uint32_t stamp = 0;
+  if (++stamp == 0) {
+    std::fill(allowed.begin(), allowed.end(), 0U);
+    stamp = 1;
+  }
+  std::vector<int> from;
+  std::vector<int> to;
+  for (int c : in.start_cells) from.push_back(bridges_.component[static_cast<std::size_t>(c)]);
+  for (int c : in.goal_cells) to.push_back(bridges_.component[static_cast<std::size_t>(c)]);
+  geometry::mark_paths(bridges_, from, to, allowed, stamp);
+  in.component = bridges_.component.data();
+  in.allowed = allowed.data();
+  in.allowed_stamp = stamp;
   const detail::SearchPath path = detail::interval_search(in, st);
   if (!path.found) {
     // Start and goal share a component, so a path exists: losing it is a defect, not a status.
@@ -201,7 +220,7 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
 }
 
 std::size_t GlobalNetwork::memory_bytes() const {
-  return dec_.memory_bytes() + nav_.memory_bytes() + search_mesh_.memory_bytes() + power_grid_.memory_bytes() +
+  return dec_.memory_bytes() + nav_.memory_bytes() + search_mesh_.memory_bytes() + bridges_.memory_bytes() + power_grid_.memory_bytes() +
          mesh_grid_.memory_bytes() + component_.capacity() * sizeof(int);
 }
 

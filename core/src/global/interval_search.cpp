@@ -292,17 +292,26 @@ class IntervalSearch {
   void for_each_exit(int cell, F&& f) const {
     if (mesh_.through_counts.empty()) {  // rows not ordered at preprocessing: filter them here
       for (int pi : mesh_.portals_of(cell)) {
-        if (!dead_end(portal(pi).other(cell))) f(pi);
+        if (!dead_end(portal(pi).other(cell)) && allowed(pi, cell)) f(pi);
       }
       return;
     }
-    for (int pi : mesh_.through_portals_of(cell)) f(pi);
+    for (int pi : mesh_.through_portals_of(cell)) {
+      if (allowed(pi, cell)) f(pi);
+    }
     for (int pi : target_entries_) {
       const Portal& p = portal(pi);
       if (p.cell_a == cell || p.cell_b == cell) f(pi);
     }
   }
 
+  // Whether a shortest path may leave `cell` by portal k: only a bridge leads to another
+  // component, which must be on the forest path between the start's and the goal's (every
+  // portal qualifies when the input gives no components).
+  [[nodiscard]] bool allowed(int k, int cell) const {
+    const Portal& p = portal(k);
+    return !p.bridge || in_.component == nullptr || in_.allowed[in_.component[p.other(cell)]] == in_.allowed_stamp;
+  }
   [[nodiscard]] bool is_target(int cell) const {
     return std::find(target_cells_.begin(), target_cells_.end(), cell) != target_cells_.end();
   }

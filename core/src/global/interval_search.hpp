@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "cellfly/core/global/global_network.hpp"
@@ -23,6 +24,11 @@ struct SearchInput {
   bool every_end_numbered = false;  ///< no portal end lacks a corner id (smaller per-query storage)
   double tol = 1e-9;                ///< length tolerance of the predicates
   std::size_t max_nodes = 4000000;  ///< LimitError beyond, in either direction (about 300 MB of nodes)
+  /// Optional: cell -> 2-edge-connected component, and the components a path may use (those
+  /// whose allowed[] entry equals allowed_stamp: geometry::mark_paths); others are not entered.
+  const int* component = nullptr;
+  const std::uint32_t* allowed = nullptr;
+  std::uint32_t allowed_stamp = 0;
 };
 
 struct SearchPath {

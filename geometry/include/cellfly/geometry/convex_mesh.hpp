@@ -18,6 +18,7 @@ struct Portal {
   Vec2 end1{0.0, 0.0};
   bool corner0 = false;
   bool corner1 = false;
+  bool bridge = false;  ///< removing it disconnects the cells (set from a BridgeTree, for the search)
   int vertex0 = -1;  ///< id of the corner at end0 shared by every portal ending there, or -1
   int vertex1 = -1;
 

@@ -6,6 +6,7 @@
 #include "cellfly/core/global/box_grid.hpp"
 #include "cellfly/core/plan_result.hpp"
 #include "cellfly/core/scenario.hpp"
+#include "cellfly/geometry/bridge_tree.hpp"
 #include "cellfly/geometry/coverage_decomposition.hpp"
 #include "cellfly/geometry/merged_mesh.hpp"
 #include "cellfly/geometry/navigation_mesh.hpp"
@@ -61,6 +62,7 @@ class GlobalNetwork {
   geometry::CoverageDecomposition dec_;
   geometry::NavigationMesh nav_;
   geometry::MergedMesh search_mesh_;
+  geometry::BridgeTree bridges_;  // of the search mesh's cells
   BoxGrid power_grid_;
   BoxGrid mesh_grid_;
   std::vector<int> component_;
