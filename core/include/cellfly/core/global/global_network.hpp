@@ -29,7 +29,9 @@ struct QueryStats {
 ///    association, connected components and the coverage boundary's corners;
 ///  - builds the navigation mesh (geometry::build_navigation_mesh): convex cells whose
 ///    vertices are all corners of the boundary, and merges its triangles into larger convex
-///    polygons for the search (geometry::merge_convex_cells);
+///    polygons for the search (geometry::merge_convex_cells), and the bridge forest of the
+///    search cells' 2-edge-connected components (geometry::bridge_tree), so that a query skips
+///    the components off the forest path between its start and goal;
 ///  - builds point location for both.
 /// A query is an any-angle interval search over the navigation mesh's portals, from the start
 /// and from the goal at once: search nodes are a root (start, goal or corner) and an interval
