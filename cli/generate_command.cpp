@@ -73,7 +73,6 @@ core::LayoutOptions layout_options(const GenerateArgs& a) {
 void run_generate(const GenerateArgs& a) {
   const core::LayoutOptions o = layout_options(a);
   require(a.queries <= core::kMaxQueries, "--queries must be at most 1,000,000");
-  require(a.band.empty() || a.band.size() == 2, "--query-band takes NEAR,FAR in metres");
   core::Scenario sc = core::generate_instance(o, a.seed);
   if (!a.name.empty()) sc.name = a.name;
   if (a.queries > 0) {

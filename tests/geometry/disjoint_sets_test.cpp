@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace cellfly::geometry {
 namespace {
 
@@ -26,6 +28,20 @@ TEST(DisjointSets, JoinsMergeSetsTransitively) {
   s.join_into(4, 2);  // now one set of five
   EXPECT_EQ(s.find(3), s.find(1));
   EXPECT_NE(s.find(5), s.find(0));
+}
+
+// Sets {0, 3}, {1}, {2, 4}: numbered 0, 1, 2 in the order of their first elements.
+TEST(DisjointSets, LabelsNumberSetsByFirstElement) {
+  DisjointSets s(5);
+  s.join_into(3, 0);
+  s.join_into(2, 4);
+  int count = -1;
+  const std::vector<int> labels = s.labels(count);
+  EXPECT_EQ(count, 3);
+  EXPECT_EQ(labels, (std::vector<int>{0, 1, 2, 0, 2}));
+  DisjointSets empty(0);
+  EXPECT_TRUE(empty.labels(count).empty());
+  EXPECT_EQ(count, 0);
 }
 
 }  // namespace

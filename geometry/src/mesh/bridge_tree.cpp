@@ -66,14 +66,8 @@ BridgeTree bridge_tree(const ConvexMesh& mesh) {
   for (std::size_t k = 0; k < mesh.portals.size(); ++k) {
     if (!bridge[k]) parts.join_into(mesh.portals[k].cell_a, mesh.portals[k].cell_b);
   }
-  tree.component.assign(n, -1);
-  std::vector<int> id_of(n, -1);
   int count = 0;
-  for (std::size_t c = 0; c < n; ++c) {
-    const auto r = static_cast<std::size_t>(parts.find(static_cast<int>(c)));
-    if (id_of[r] < 0) id_of[r] = count++;
-    tree.component[c] = id_of[r];
-  }
+  tree.component = parts.labels(count);
   // The forest: components joined by bridges, rooted breadth first.
   const auto m = static_cast<std::size_t>(count);
   std::vector<int> offsets(m + 1, 0);

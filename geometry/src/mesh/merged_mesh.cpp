@@ -75,14 +75,8 @@ MergedMesh merge_convex_cells(const NavigationMesh& nav, std::size_t max_corners
   }
 
   MergedMesh out;
-  out.cell_of.assign(n, -1);
-  std::vector<int> id(n, -1);
   int count = 0;
-  for (std::size_t c = 0; c < n; ++c) {
-    const auto root = static_cast<std::size_t>(polygon.find(static_cast<int>(c)));
-    if (id[root] < 0) id[root] = count++;
-    out.cell_of[c] = id[root];
-  }
+  out.cell_of = polygon.labels(count);
   reserve_in_huge_pages(out.mesh.portals, nav.portals.size());
   for (Portal p : nav.portals) {
     p.cell_a = out.cell_of[static_cast<std::size_t>(p.cell_a)];

@@ -25,6 +25,20 @@ class DisjointSets {
 
   [[nodiscard]] std::size_t size() const { return parent_.size(); }
 
+  /// Each element's set as a number 0 .. count-1, the sets numbered in the order of their
+  /// first elements.
+  [[nodiscard]] std::vector<int> labels(int& count) {
+    std::vector<int> label(parent_.size(), -1);
+    std::vector<int> of_root(parent_.size(), -1);
+    count = 0;
+    for (std::size_t i = 0; i < parent_.size(); ++i) {
+      const auto r = static_cast<std::size_t>(find(static_cast<int>(i)));
+      if (of_root[r] < 0) of_root[r] = count++;
+      label[i] = of_root[r];
+    }
+    return label;
+  }
+
  private:
   std::vector<int> parent_;
 };
