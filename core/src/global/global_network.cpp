@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 #include "cellfly/core/path_result.hpp"
 #include "cellfly/geometry/disjoint_sets.hpp"
 #include "cellfly/geometry/segment_disk.hpp"
+#include "corner_search.hpp"
 #include "interval_search.hpp"
 #include "power_walk.hpp"
 
@@ -44,22 +46,33 @@ std::vector<std::pair<Vec2, Vec2>> mesh_boxes(const geometry::NavigationMesh& na
 
 }  // namespace
 
-GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav)
+GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, const GlobalOptions& options)
     : dec_(geometry::decompose_coverage(disks)),
-      nav_(geometry::build_navigation_mesh(dec_)),
-      search_mesh_(geometry::merge_convex_cells(nav_)),
-      bridges_(geometry::bridge_tree(search_mesh_.mesh)),
       power_grid_(disk_boxes(dec_), length_tolerance(disks)),
-      mesh_grid_(mesh_boxes(nav_), length_tolerance(disks)),
       component_(components(dec_)),
       uav_(uav),
-      tol_(length_tolerance(disks)),
-      every_end_numbered_(std::all_of(search_mesh_.mesh.portals.begin(), search_mesh_.mesh.portals.end(),
-                                      [](const geometry::Portal& p) { return p.vertex0 >= 0 && p.vertex1 >= 0; })) {
+      tol_(length_tolerance(disks)) {
+  if (options.search != GlobalOptions::Search::Intervals) {
+    geometry::CornerGraphOptions graph;
+    if (options.search == GlobalOptions::Search::Corners) graph.max_steps_per_corner = std::numeric_limits<double>::infinity();
+    else graph.max_steps_per_corner = options.max_sweep_steps_per_corner;
+    corners_ = geometry::build_corner_graph(dec_, tol_, graph);
+  }
+  if (corners_) {
+    landmarks_ = choose_landmarks(dec_, *corners_, tol_, options.landmarks);
+    return;
+  }
+  nav_ = geometry::build_navigation_mesh(dec_);
+  search_mesh_ = geometry::merge_convex_cells(nav_);
+  bridges_ = geometry::bridge_tree(search_mesh_.mesh);
+  mesh_grid_ = BoxGrid(mesh_boxes(nav_), tol_);
+  every_end_numbered_ = std::all_of(search_mesh_.mesh.portals.begin(), search_mesh_.mesh.portals.end(),
+                                    [](const geometry::Portal& p) { return p.vertex0 >= 0 && p.vertex1 >= 0; });
   geometry::mark_bridges(bridges_, search_mesh_.mesh);
 }
 
-GlobalNetwork::GlobalNetwork(const Scenario& scenario) : GlobalNetwork(scenario.disks(), scenario.uav) {}
+GlobalNetwork::GlobalNetwork(const Scenario& scenario, const GlobalOptions& options)
+    : GlobalNetwork(scenario.disks(), scenario.uav, options) {}
 
 std::vector<int> GlobalNetwork::cells_at(const Vec2& p) const {
   std::vector<int> cells;
@@ -176,6 +189,11 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
     return finish(result);
   }
 
+  if (corners_) {
+    associate(corner_path(start, goal, start_cells, goal_cells, st).bends, start_cells, result);
+    return finish(result);
+  }
+
   detail::SearchInput in;
   in.mesh = &search_mesh_.mesh;
   in.vertex_count = nav_.vertices.size();
@@ -219,8 +237,39 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
   return finish(result);
 }
 
+detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goal, const std::vector<int>& start_cells,
+                                              const std::vector<int>& goal_cells, QueryStats& stats) const {
+  thread_local geometry::VisibilityScratch scratch;
+  thread_local std::vector<int> seen;
+  detail::CornerSearchInput in;
+  in.graph = &*corners_;
+  in.landmarks = &landmarks_;
+  in.start = start;
+  in.goal = goal;
+  in.tol = tol_;
+  // The corners each end sees, where a path from it may bend.
+  auto taut_seen = [&](const Vec2& p, const std::vector<int>& cells, std::vector<std::pair<int, double>>& out,
+                       std::vector<std::pair<int, double>>* all) {
+    seen.clear();
+    geometry::visible_corners(dec_, *corners_, p, cells, tol_, scratch, seen);
+    for (int c : seen) {
+      const Vec2 d = corners_->corners[static_cast<std::size_t>(c)] - p;
+      if (all != nullptr) all->emplace_back(c, d.norm());
+      if (corners_->taut(c, d)) out.emplace_back(c, d.norm());
+    }
+  };
+  taut_seen(start, start_cells, in.start_corners, nullptr);
+  taut_seen(goal, goal_cells, in.goal_corners, &in.goal_seen);
+  detail::SearchPath path = detail::corner_search(in, stats);
+  if (!path.found) {
+    // Start and goal share a component, so a path exists: losing it is a defect, not a status.
+    throw std::logic_error("global: the corner search missed a path between connected cells");
+  }
+  return path;
+}
+
 std::size_t GlobalNetwork::memory_bytes() const {
-  return dec_.memory_bytes() + nav_.memory_bytes() + search_mesh_.memory_bytes() + bridges_.memory_bytes() + power_grid_.memory_bytes() +
+  return dec_.memory_bytes() + (corners_ ? corners_->memory_bytes() : 0) + landmarks_.memory_bytes() + nav_.memory_bytes() + search_mesh_.memory_bytes() + bridges_.memory_bytes() + power_grid_.memory_bytes() +
          mesh_grid_.memory_bytes() + component_.capacity() * sizeof(int);
 }
 

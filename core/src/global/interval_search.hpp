@@ -6,6 +6,7 @@
 
 #include "cellfly/core/global/global_network.hpp"
 #include "cellfly/geometry/convex_mesh.hpp"
+#include "search_path.hpp"
 
 namespace cellfly::core::global::detail {
 
@@ -29,12 +30,6 @@ struct SearchInput {
   const int* component = nullptr;
   const std::uint32_t* allowed = nullptr;
   std::uint32_t allowed_stamp = 0;
-};
-
-struct SearchPath {
-  bool found = false;
-  double length = 0.0;       ///< the optimum (the length of the best meeting)
-  std::vector<Vec2> bends;   ///< start, the corners where the path bends, goal
 };
 
 SearchPath interval_search(const SearchInput& input, QueryStats& stats);

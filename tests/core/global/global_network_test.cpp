@@ -14,10 +14,21 @@ namespace {
 
 using cellfly::testing::expect_valid_global_path;
 
+// Plans with both searches (over the navigation mesh and over the corner graph), which must
+// agree; returns the corner graph's answer.
 PlanResult solve(const std::vector<Disk>& disks, Vec2 s, Vec2 t) {
-  const GlobalNetwork net(disks);
-  PlanResult r = net.query(s, t);
-  if (r.feasible()) expect_valid_global_path(disks, s, t, r);
+  GlobalOptions intervals;
+  intervals.search = GlobalOptions::Search::Intervals;
+  GlobalOptions corners;
+  corners.search = GlobalOptions::Search::Corners;
+  const PlanResult by_mesh = GlobalNetwork(disks, {}, intervals).query(s, t);
+  PlanResult r = GlobalNetwork(disks, {}, corners).query(s, t);
+  EXPECT_EQ(r.status, by_mesh.status);
+  if (r.feasible()) {
+    expect_valid_global_path(disks, s, t, r);
+    EXPECT_NEAR(r.length, by_mesh.length, 1e-12 * std::max(1.0, r.length));
+    EXPECT_EQ(r.sequence, by_mesh.sequence);
+  }
   return r;
 }
 

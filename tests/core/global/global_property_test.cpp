@@ -28,8 +28,24 @@ PlanStatus expected_status(const BruteForcePath& bf) {
 
 // `same_sequence`: also require the same association (not when start or goal lies on a cell
 // boundary, where either cell serves it).
+void check_equal_with(const std::vector<Disk>& disks, const Vec2& s, const Vec2& t, bool same_sequence,
+                      const GlobalOptions& options);
+
+// Both searches (the interval search over the navigation mesh and A* over the corner graph) are
+// checked, each against the reference and the brute force.
 void check_equal(const std::vector<Disk>& disks, const Vec2& s, const Vec2& t, bool same_sequence = true) {
-  const GlobalNetwork net(disks);
+  for (const auto search : {GlobalOptions::Search::Intervals, GlobalOptions::Search::Corners}) {
+    GlobalOptions options;
+    options.search = search;
+    RC_LOG() << (search == GlobalOptions::Search::Corners ? "corner graph\n" : "intervals\n");
+    check_equal_with(disks, s, t, same_sequence, options);
+  }
+}
+
+void check_equal_with(const std::vector<Disk>& disks, const Vec2& s, const Vec2& t, bool same_sequence,
+                      const GlobalOptions& options) {
+  const GlobalNetwork net(disks, {}, options);
+  RC_ASSERT(net.uses_corner_graph() == (options.search == GlobalOptions::Search::Corners));
   QueryStats stats;
   const PlanResult r = net.query(s, t, &stats);
   RC_CLASSIFY(!r.feasible(), "infeasible");
@@ -134,7 +150,9 @@ TEST(GlobalProperty, EndpointsInCapsAndOnMeshPortalsMatchVisibility) {
         o.stations = static_cast<std::size_t>(*uniform_in(2, 61));
         o.isd = *uniform_in(600, 1001);
         const Scenario sc = generate_instance(o, *uniform_in<std::uint64_t>(0, 1000000));
-        const GlobalNetwork net(sc);
+        GlobalOptions intervals;
+        intervals.search = GlobalOptions::Search::Intervals;
+        const GlobalNetwork net(sc, intervals);
         const geometry::NavigationMesh& mesh = net.mesh();
         if (mesh.portals.empty()) return;
         auto pick = [&]() -> Vec2 {

@@ -1,17 +1,24 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "cellfly/core/global/box_grid.hpp"
+#include "cellfly/core/global/landmarks.hpp"
 #include "cellfly/core/plan_result.hpp"
 #include "cellfly/core/scenario.hpp"
 #include "cellfly/geometry/bridge_tree.hpp"
+#include "cellfly/geometry/corner_graph.hpp"
 #include "cellfly/geometry/coverage_decomposition.hpp"
 #include "cellfly/geometry/merged_mesh.hpp"
 #include "cellfly/geometry/navigation_mesh.hpp"
 
 namespace cellfly::core::global {
+
+namespace detail {
+struct SearchPath;
+}
 
 /// What one query did (for benchmarks and tests).
 struct QueryStats {
@@ -20,6 +27,19 @@ struct QueryStats {
   long nodes_expanded = 0;   ///< nodes whose successors were computed
   long nodes_pushed = 0;     ///< nodes put on the open list
   long nodes_pruned = 0;     ///< dropped as dominated (root reached more cheaply, or seen)
+};
+
+/// Which search a network's queries use (docs/global.md).
+struct GlobalOptions {
+  enum class Search {
+    Automatic,  ///< the corner graph where it is sparse (its build stays within the budget), else intervals
+    Intervals,  ///< the interval search over the navigation mesh
+    Corners,    ///< the corner graph, whatever its build costs
+  };
+  Search search = Search::Automatic;
+  /// Automatic: give up the corner graph once its sweeps follow more cones than this per corner.
+  double max_sweep_steps_per_corner = 16.0;
+  std::size_t landmarks = 8;  ///< landmark bounds for the corner graph's search (0: straight line only)
 };
 
 /// The exact shortest path inside the union of coverage disks, for many queries on one
@@ -33,16 +53,22 @@ struct QueryStats {
 ///    search cells' 2-edge-connected components (geometry::bridge_tree), so that a query skips
 ///    the components off the forest path between its start and goal;
 ///  - builds point location for both.
-/// A query is an any-angle interval search over the navigation mesh's portals, from the start
-/// and from the goal at once: search nodes are a root (start, goal or corner) and an interval
-/// of a portal it sees; successors are projected through the convex next cell and turn only at
-/// corners; the two directions meet on portals both reach, and stop when their least keys
-/// (admissible, with the average potential of the two ends) add up to the best meeting, which
-/// is then the optimum. The path found is walked through the power cells for its association.
+/// or, where the coverage is sparse enough (GlobalOptions), instead of the meshes:
+///  - the corner graph (geometry::build_corner_graph): the taut segments between corners of the
+///    boundary that stay in the coverage, found by visibility sweeps through the power cells,
+///    with landmark distances over it (choose_landmarks).
+/// With the meshes, a query is an any-angle interval search over the navigation mesh's portals,
+/// from the start and from the goal at once: search nodes are a root (start, goal or corner) and
+/// an interval of a portal it sees; successors are projected through the convex next cell and
+/// turn only at corners; the two directions meet on portals both reach, and stop when their
+/// least keys (admissible, with the average potential of the two ends) add up to the best
+/// meeting, which is then the optimum. With the corner graph, a query sweeps the corners the
+/// start and the goal see and runs A* between them with landmark bounds. Either way the path
+/// found is walked through the power cells for its association.
 class GlobalNetwork {
  public:
-  explicit GlobalNetwork(const std::vector<Disk>& disks, UavParams uav = {});
-  explicit GlobalNetwork(const Scenario& scenario);
+  explicit GlobalNetwork(const std::vector<Disk>& disks, UavParams uav = {}, const GlobalOptions& options = {});
+  explicit GlobalNetwork(const Scenario& scenario, const GlobalOptions& options = {});
 
   /// Shortest start -> goal path: length, waypoints (start, every portal crossing, goal),
   /// nearest-GBS (least power) association sequence and its handover points. Infeasible
@@ -51,17 +77,23 @@ class GlobalNetwork {
 
   /// The power cells whose closure contains p (empty when p is not covered).
   [[nodiscard]] std::vector<int> cells_at(const Vec2& p) const;
-  /// The navigation-mesh cells whose closure contains p.
+  /// The navigation-mesh cells whose closure contains p (none when the corner graph is used).
   [[nodiscard]] std::vector<int> mesh_cells_at(const Vec2& p) const;
 
   [[nodiscard]] const geometry::CoverageDecomposition& decomposition() const { return dec_; }
+  /// The navigation mesh (empty when the corner graph is used).
   [[nodiscard]] const geometry::NavigationMesh& mesh() const { return nav_; }
+  /// Whether queries search the corner graph (else the navigation mesh).
+  [[nodiscard]] bool uses_corner_graph() const { return corners_.has_value(); }
+  [[nodiscard]] const Landmarks& landmarks() const { return landmarks_; }
   [[nodiscard]] int component(int cell) const { return component_[static_cast<std::size_t>(cell)]; }
   /// Bytes held by the preprocessed structures.
   [[nodiscard]] std::size_t memory_bytes() const;
 
  private:
   geometry::CoverageDecomposition dec_;
+  std::optional<geometry::CornerGraph> corners_;
+  Landmarks landmarks_;
   geometry::NavigationMesh nav_;
   geometry::MergedMesh search_mesh_;
   geometry::BridgeTree bridges_;  // of the search mesh's cells
@@ -75,6 +107,9 @@ class GlobalNetwork {
   // The search mesh's cells holding p (merged from the navigation mesh's).
   [[nodiscard]] std::vector<int> search_cells_at(const Vec2& p) const;
   void associate(const std::vector<Vec2>& bends, const std::vector<int>& start_cells, PlanResult& result) const;
+  // The shortest path by the corner graph (start and goal do not see each other).
+  [[nodiscard]] detail::SearchPath corner_path(const Vec2& start, const Vec2& goal, const std::vector<int>& start_cells,
+                                               const std::vector<int>& goal_cells, QueryStats& stats) const;
 };
 
 }  // namespace cellfly::core::global

@@ -1,0 +1,111 @@
+// A* over the corner graph (docs/global.md, "The corner graph").
+#include "corner_search.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+
+namespace cellfly::core::global::detail {
+
+namespace {
+
+// Per-thread storage reused by successive searches, valid where the stamp is the search's.
+struct CornerWorkspace {
+  struct Label {
+    double g;
+    double key;  // g + the bound, as last pushed
+    int parent;  // previous corner, -1 for the start
+    std::uint32_t stamp;
+  };
+  std::vector<Label> labels;
+  std::vector<double> to_goal;  // |corner goal| for the goal's corners (valid where goal_stamp matches)
+  std::vector<std::uint32_t> goal_stamp;
+  std::uint32_t stamp = 0;
+
+  void begin(std::size_t corners) {
+    if (labels.size() < corners) {
+      labels.assign(corners, Label{0.0, 0.0, -1, 0});
+      to_goal.assign(corners, 0.0);
+      goal_stamp.assign(corners, 0);
+      stamp = 0;
+    }
+    if (++stamp == 0) {
+      for (Label& l : labels) l.stamp = 0;
+      std::fill(goal_stamp.begin(), goal_stamp.end(), 0U);
+      stamp = 1;
+    }
+  }
+};
+
+}  // namespace
+
+SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
+  thread_local CornerWorkspace ws;
+  const geometry::CornerGraph& graph = *in.graph;
+  ws.begin(graph.corner_count());
+  for (const auto& [c, d] : in.goal_corners) {
+    ws.to_goal[static_cast<std::size_t>(c)] = d;
+    ws.goal_stamp[static_cast<std::size_t>(c)] = ws.stamp;
+  }
+  // The landmarks' distances to the goal: through the last corner before it, which it sees.
+  const bool use_landmarks = in.landmarks != nullptr && in.landmarks->count() > 0;
+  std::vector<double> goal_landmarks;
+  if (use_landmarks) {
+    goal_landmarks.assign(in.landmarks->count(), Landmarks::kUnreached);
+    for (const auto& [c, d] : in.goal_seen) {
+      const double* row = in.landmarks->row(c);
+      for (std::size_t k = 0; k < goal_landmarks.size(); ++k) {
+        if (row[k] != Landmarks::kUnreached) goal_landmarks[k] = std::min(goal_landmarks[k], row[k] + d);
+      }
+    }
+  }
+  auto bound = [&](int v) {
+    const double straight = (graph.corners[static_cast<std::size_t>(v)] - in.goal).norm();
+    return use_landmarks ? std::max(straight, in.landmarks->bound(v, goal_landmarks.data())) : straight;
+  };
+  using Entry = std::pair<double, int>;  // key g + bound, corner
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  auto reach = [&](int v, double g, int parent) {
+    CornerWorkspace::Label& l = ws.labels[static_cast<std::size_t>(v)];
+    if (l.stamp == ws.stamp && l.g <= g) return;
+    l = {g, g + bound(v), parent, ws.stamp};
+    open.push({l.key, v});
+    ++stats.nodes_generated;
+  };
+  for (const auto& [c, d] : in.start_corners) reach(c, d, -1);
+  double best = std::numeric_limits<double>::infinity();
+  int last = -1;
+  while (!open.empty()) {
+    const auto [key, v] = open.top();
+    if (key >= best) break;
+    open.pop();
+    const CornerWorkspace::Label l = ws.labels[static_cast<std::size_t>(v)];
+    if (key > l.key) continue;  // reached more cheaply since
+    ++stats.nodes_expanded;
+    if (ws.goal_stamp[static_cast<std::size_t>(v)] == ws.stamp) {
+      const double through = l.g + ws.to_goal[static_cast<std::size_t>(v)];
+      if (through < best) {
+        best = through;
+        last = v;
+      }
+    }
+    for (const geometry::CornerEdge& e : graph.edges_of(v)) reach(e.to, l.g + e.length, v);
+  }
+  SearchPath out;
+  if (last < 0) return out;
+  out.found = true;
+  out.length = best;
+  out.bends.push_back(in.goal);
+  for (int v = last; v >= 0; v = ws.labels[static_cast<std::size_t>(v)].parent) out.bends.push_back(graph.corners[static_cast<std::size_t>(v)]);
+  out.bends.push_back(in.start);
+  std::reverse(out.bends.begin(), out.bends.end());
+  out.bends.erase(std::unique(out.bends.begin(), out.bends.end(),
+                              [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= in.tol; }),
+                  out.bends.end());
+  if (out.bends.size() == 1) out.bends.push_back(in.goal);
+  return out;
+}
+
+}  // namespace cellfly::core::global::detail

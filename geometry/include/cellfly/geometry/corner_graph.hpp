@@ -1,0 +1,117 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "cellfly/geometry/coverage_decomposition.hpp"
+
+namespace cellfly::geometry {
+
+/// The uncovered wedge at a corner, where circles a and b cross on the coverage boundary: near
+/// the corner the coverage is the two disks, and the wedge between them is bounded by the two
+/// circles' tangents there. ray_a is circle a's tangent pointing out of disk b, ray_b circle b's
+/// pointing out of disk a (unit vectors); both zero where the wedge is not known (tangent disks
+/// pinch the coverage to a point there).
+struct CornerWedge {
+  Vec2 ray_a{0.0, 0.0};
+  Vec2 ray_b{0.0, 0.0};
+};
+
+struct CornerEdge {
+  int to = -1;
+  double length = 0.0;
+};
+
+/// The corners of the coverage boundary (the crossing points of circles that no other disk
+/// covers) and the straight segments between them that stay in the coverage and are *taut*:
+/// at neither end does the uncovered wedge lie on both sides of the segment's line. A shortest
+/// path bends only at corners, and at each bend it wraps the wedge, which then lies on one side
+/// of both legs; so the graph holds every shortest path between corners, and with the taut
+/// segments from the start and to the goal, every shortest path between two points (the rule of
+/// sparse visibility graphs, Oh and Leong 2017).
+struct CornerGraph {
+  std::vector<Vec2> corners;
+  std::vector<CornerWedge> wedges;
+  std::vector<int> corner_of_end;  ///< 2 * portal + end (decomposition portals) -> corner id, or -1
+  std::vector<int> offsets;        ///< edges of corner c: edges[offsets[c] .. offsets[c + 1])
+  std::vector<CornerEdge> edges;   ///< both directions of every segment
+  /// Segments in the coverage that are taut at one end only: from that end, a path may take
+  /// them to *end* at the other (for exact distances to corners, not for search).
+  std::vector<int> end_offsets;
+  std::vector<CornerEdge> end_edges;
+
+  [[nodiscard]] std::size_t corner_count() const { return corners.size(); }
+  [[nodiscard]] std::span<const CornerEdge> end_edges_of(int c) const {
+    const auto b = static_cast<std::size_t>(end_offsets[static_cast<std::size_t>(c)]);
+    const auto e = static_cast<std::size_t>(end_offsets[static_cast<std::size_t>(c) + 1]);
+    return {end_edges.data() + b, e - b};
+  }
+  [[nodiscard]] std::span<const CornerEdge> edges_of(int c) const {
+    const auto b = static_cast<std::size_t>(offsets[static_cast<std::size_t>(c)]);
+    const auto e = static_cast<std::size_t>(offsets[static_cast<std::size_t>(c) + 1]);
+    return {edges.data() + b, e - b};
+  }
+  /// Whether a segment along direction d may be a leg of a shortest path that bends at corner
+  /// c: false when c's wedge lies on both sides of the segment's line (by a margin for rounding).
+  [[nodiscard]] bool taut(int c, const Vec2& d) const {
+    const CornerWedge& w = wedges[static_cast<std::size_t>(c)];
+    const double sa = cross(d, w.ray_a);
+    const double sb = cross(d, w.ray_b);
+    const double margin = 1e-12 * d.norm();
+    return !((sa > margin && sb < -margin) || (sa < -margin && sb > margin));
+  }
+  [[nodiscard]] std::size_t memory_bytes() const {
+    return corners.capacity() * sizeof(Vec2) + wedges.capacity() * sizeof(CornerWedge) +
+           (corner_of_end.capacity() + offsets.capacity() + end_offsets.capacity()) * sizeof(int) +
+           (edges.capacity() + end_edges.capacity()) * sizeof(CornerEdge);
+  }
+};
+
+/// Scratch storage of visibility sweeps, reused from one sweep to the next.
+struct VisibilityScratch {
+  struct Cone {
+    int portal;
+    double lo;
+    double hi;
+    int next;
+  };
+  std::vector<std::uint32_t> seen;
+  std::uint32_t stamp = 0;
+  std::vector<Cone> stack;
+  std::vector<int> cells;
+  long steps = 0;  ///< cones followed through a cell, over all sweeps
+};
+
+/// Appends to `out` every corner that the point p sees (the segment stays in the coverage), each
+/// once: a sweep of cones from p through the convex power cells, starting from `cells` (the
+/// cells whose closure holds p, seen whole). With `upper_half`, only the corners q with q.y >= p.y
+/// are looked for (some of those with q.y == p.y may be missed or repeated from the other end).
+void visible_corners(const CoverageDecomposition& dec, const CornerGraph& graph, const Vec2& p,
+                     std::span<const int> cells, double tol, VisibilityScratch& scratch, std::vector<int>& out,
+                     bool upper_half = false);
+
+/// Appends to `out` every corner that corner c sees (c itself excluded): visible_corners from
+/// every cell whose closure holds c.
+void visible_from_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,
+                         VisibilityScratch& scratch, std::vector<int>& out);
+
+/// How the graph is built, and when not to build it.
+struct CornerGraphOptions {
+  /// Give up (nullopt) once the sweeps have followed more cones than this many per corner swept
+  /// so far (after an allowance of a thousand corners' worth): on
+  /// open coverage every corner sees hundreds of others and the graph is large and slow to build.
+  double max_steps_per_corner = 16.0;
+  /// Sweep each corner's whole surroundings instead of its upper half-plane (twice the work;
+  /// the same graph, for tests).
+  bool full_sweeps = false;
+};
+
+/// The graph of a decomposition, by one visibility sweep per corner; nullopt when the sweeps
+/// exceed options.max_steps_per_corner.
+std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, double tol,
+                                              const CornerGraphOptions& options = {});
+
+}  // namespace cellfly::geometry

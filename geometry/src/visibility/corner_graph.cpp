@@ -1,0 +1,220 @@
+#include "cellfly/geometry/corner_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "cellfly/geometry/segment_disk.hpp"
+
+namespace cellfly::geometry {
+
+namespace {
+
+// Restricts [lo, hi] to the parameters s in [0, 1] where f0 + s (f1 - f0) >= 0.
+void keep_non_negative(double& lo, double& hi, double f0, double f1) {
+  const bool in0 = f0 >= 0.0;
+  const bool in1 = f1 >= 0.0;
+  if (in0 && in1) return;
+  if (!in0 && !in1) {
+    lo = 1.0;
+    hi = 0.0;
+    return;
+  }
+  const double s = -f0 / (f1 - f0);
+  if (in1) {
+    lo = std::max(lo, s);
+  } else {
+    hi = std::min(hi, s);
+  }
+}
+
+CornerWedge wedge_at(const Vec2& corner, const Vec2& centre_a, const Vec2& centre_b) {
+  const Vec2 a = centre_a - corner;
+  const Vec2 b = centre_b - corner;
+  if (a.norm() == 0.0 || b.norm() == 0.0) return {};
+  const Vec2 ua = a.normalized();
+  const Vec2 ub = b.normalized();
+  if (std::abs(cross(ua, ub)) < 1e-9) return {};  // tangent circles: a pinch point
+  Vec2 ra(-ua.y(), ua.x());
+  if (ra.dot(ub) > 0.0) ra = -ra;
+  Vec2 rb(-ub.y(), ub.x());
+  if (rb.dot(ua) > 0.0) rb = -rb;
+  return {ra, rb};
+}
+
+// The cells whose closure holds corner c: the two of its portal, and across any portal of
+// theirs that passes through it (three circles through one point).
+void cells_at_corner(const CoverageDecomposition& dec, const Portal& own, const Vec2& c, double tol, std::vector<int>& cells) {
+  cells.assign({own.cell_a, own.cell_b});
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    for (int pi : dec.portals_of(cells[k])) {
+      const Portal& p = dec.portals[static_cast<std::size_t>(pi)];
+      if (point_segment_distance(c, p.end0, p.end1) > tol) continue;
+      const int other = p.other(cells[k]);
+      if (std::find(cells.begin(), cells.end(), other) == cells.end()) cells.push_back(other);
+    }
+  }
+}
+
+}  // namespace
+
+void visible_corners(const CoverageDecomposition& dec, const CornerGraph& graph, const Vec2& p,
+                     std::span<const int> cells, double tol, VisibilityScratch& scratch, std::vector<int>& out,
+                     bool upper_half) {
+  if (scratch.seen.size() < graph.corner_count()) {
+    scratch.seen.assign(graph.corner_count(), 0);
+    scratch.stamp = 0;
+  }
+  if (++scratch.stamp == 0) {
+    std::fill(scratch.seen.begin(), scratch.seen.end(), 0U);
+    scratch.stamp = 1;
+  }
+  auto corner = [&](int k, int end) { return graph.corner_of_end[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(end)]; };
+  auto mark = [&](int c) {
+    if (c < 0 || scratch.seen[static_cast<std::size_t>(c)] == scratch.stamp) return;
+    scratch.seen[static_cast<std::size_t>(c)] = scratch.stamp;
+    out.push_back(c);
+  };
+  auto& stack = scratch.stack;
+  stack.clear();
+  // The start cells are convex and hold p: all of each is seen.
+  for (int cell : cells) {
+    for (int pi : dec.portals_of(cell)) {
+      const Portal& q = dec.portals[static_cast<std::size_t>(pi)];
+      if (!upper_half || q.end0.y() >= p.y()) mark(corner(pi, 0));
+      if (!upper_half || q.end1.y() >= p.y()) mark(corner(pi, 1));
+      const int next = q.other(cell);
+      if (std::find(cells.begin(), cells.end(), next) != cells.end()) continue;
+      if (point_segment_distance(p, q.end0, q.end1) <= tol) continue;  // p is on it
+      double lo = 0.0;
+      double hi = 1.0;
+      if (upper_half) keep_non_negative(lo, hi, q.end0.y() - p.y(), q.end1.y() - p.y());
+      if (lo < hi) stack.push_back({pi, lo, hi, next});
+    }
+  }
+  while (!stack.empty()) {
+    const VisibilityScratch::Cone n = stack.back();
+    stack.pop_back();
+    ++scratch.steps;
+    const Portal& through = dec.portals[static_cast<std::size_t>(n.portal)];
+    const Vec2 da = through.point(n.lo) - p;
+    const Vec2 db = through.point(n.hi) - p;
+    const double c = cross(da, db);
+    if (std::abs(c) <= tol * std::max(da.norm(), db.norm())) continue;  // seen edge-on: a ray
+    const Vec2 dr = c > 0.0 ? da : db;  // the cone's right and left rays
+    const Vec2 dl = c > 0.0 ? db : da;
+    const double eps_r = tol * dr.norm();
+    const double eps_l = tol * dl.norm();
+    for (int pi : dec.portals_of(n.next)) {
+      if (pi == n.portal) continue;
+      const Portal& q = dec.portals[static_cast<std::size_t>(pi)];
+      const double r0 = cross(dr, q.end0 - p);
+      const double r1 = cross(dr, q.end1 - p);
+      const double l0 = cross(dl, q.end0 - p);
+      const double l1 = cross(dl, q.end1 - p);
+      // Corners on the cone's edges (within tolerance) are seen: the ray grazes them.
+      if (r0 >= -eps_r && l0 <= eps_l) mark(corner(pi, 0));
+      if (r1 >= -eps_r && l1 <= eps_l) mark(corner(pi, 1));
+      const int next = q.other(n.next);
+      if (dec.portals_of(next).size() <= 1) continue;  // a dead end: its corners are q's ends
+      double lo = 0.0;
+      double hi = 1.0;
+      keep_non_negative(lo, hi, r0, r1);
+      keep_non_negative(lo, hi, -l0, -l1);
+      if (lo < hi && (hi - lo) * q.length() > tol) stack.push_back({pi, lo, hi, next});
+    }
+  }
+}
+
+void visible_from_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,
+                         VisibilityScratch& scratch, std::vector<int>& out) {
+  const auto at = std::find(graph.corner_of_end.begin(), graph.corner_of_end.end(), c);
+  const auto portal = static_cast<std::size_t>((at - graph.corner_of_end.begin()) / 2);
+  const Vec2& p = graph.corners[static_cast<std::size_t>(c)];
+  cells_at_corner(dec, dec.portals[portal], p, tol, scratch.cells);
+  const std::size_t first = out.size();
+  visible_corners(dec, graph, p, scratch.cells, tol, scratch, out);
+  out.erase(std::remove(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), c), out.end());
+}
+
+std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, double tol, const CornerGraphOptions& options) {
+  CornerGraph g;
+  g.corner_of_end.assign(2 * dec.portals.size(), -1);
+  std::vector<int> portal_of;  // corner -> its portal
+  for (std::size_t k = 0; k < dec.portals.size(); ++k) {
+    const Portal& p = dec.portals[k];
+    for (int end = 0; end < 2; ++end) {
+      if (!(end == 0 ? p.corner0 : p.corner1)) continue;
+      const Vec2 at = end == 0 ? p.end0 : p.end1;
+      g.corner_of_end[2 * k + static_cast<std::size_t>(end)] = static_cast<int>(g.corners.size());
+      g.corners.push_back(at);
+      g.wedges.push_back(wedge_at(at, dec.disks[static_cast<std::size_t>(p.cell_a)].center,
+                                  dec.disks[static_cast<std::size_t>(p.cell_b)].center));
+      portal_of.push_back(static_cast<int>(k));
+    }
+  }
+  const std::size_t n = g.corners.size();
+  // The budget is checked as the sweeps go (with a start-up allowance), so that open coverage
+  // is given up after a few of its corners.
+  const double allowance = options.max_steps_per_corner * 1000.0;
+  // Each visible pair once, from its lower end (lexicographically by y, then x), unless every
+  // corner sweeps all round.
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<std::pair<int, int>> end_pairs;  // (the taut end, the other)
+  VisibilityScratch scratch;
+  std::vector<int> seen;
+  for (std::size_t v = 0; v < n; ++v) {
+    const Vec2& p = g.corners[v];
+    cells_at_corner(dec, dec.portals[static_cast<std::size_t>(portal_of[v])], p, tol, scratch.cells);
+    seen.clear();
+    visible_corners(dec, g, p, scratch.cells, tol, scratch, seen, !options.full_sweeps);
+    if (static_cast<double>(scratch.steps) > options.max_steps_per_corner * static_cast<double>(v + 1) + allowance) return std::nullopt;
+    for (int w : seen) {
+      if (w == static_cast<int>(v)) continue;
+      const Vec2& q = g.corners[static_cast<std::size_t>(w)];
+      if (!options.full_sweeps && !(q.y() > p.y() || (q.y() == p.y() && q.x() > p.x()))) continue;
+      const Vec2 d = q - p;
+      const bool at_v = g.taut(static_cast<int>(v), d);
+      const bool at_w = g.taut(w, d);
+      if (at_v && at_w) {
+        pairs.emplace_back(std::min(static_cast<int>(v), w), std::max(static_cast<int>(v), w));
+      } else if (at_v) {
+        end_pairs.emplace_back(static_cast<int>(v), w);
+      } else if (at_w) {
+        end_pairs.emplace_back(w, static_cast<int>(v));
+      }
+    }
+  }
+  if (options.full_sweeps) {
+    // Found from both ends, up to rounding: keep each pair once.
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    std::sort(end_pairs.begin(), end_pairs.end());
+    end_pairs.erase(std::unique(end_pairs.begin(), end_pairs.end()), end_pairs.end());
+  }
+  g.end_offsets.assign(n + 1, 0);
+  for (const auto& [from, to] : end_pairs) ++g.end_offsets[static_cast<std::size_t>(from) + 1];
+  for (std::size_t v = 0; v < n; ++v) g.end_offsets[v + 1] += g.end_offsets[v];
+  g.end_edges.resize(end_pairs.size());
+  std::vector<int> end_fill(g.end_offsets.begin(), g.end_offsets.end() - 1);
+  for (const auto& [from, to] : end_pairs) {
+    const double len = (g.corners[static_cast<std::size_t>(from)] - g.corners[static_cast<std::size_t>(to)]).norm();
+    g.end_edges[static_cast<std::size_t>(end_fill[static_cast<std::size_t>(from)]++)] = {to, len};
+  }
+  g.offsets.assign(n + 1, 0);
+  for (const auto& [a, b] : pairs) {
+    ++g.offsets[static_cast<std::size_t>(a) + 1];
+    ++g.offsets[static_cast<std::size_t>(b) + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) g.offsets[v + 1] += g.offsets[v];
+  g.edges.resize(2 * pairs.size());
+  std::vector<int> fill(g.offsets.begin(), g.offsets.end() - 1);
+  for (const auto& [a, b] : pairs) {
+    const double len = (g.corners[static_cast<std::size_t>(a)] - g.corners[static_cast<std::size_t>(b)]).norm();
+    g.edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = {b, len};
+    g.edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = {a, len};
+  }
+  return g;
+}
+
+}  // namespace cellfly::geometry
