@@ -115,13 +115,14 @@ double percentile(std::vector<double> v, double p) {
 }
 
 // One network: preprocessing, memory, and `count` queries on it.
-std::string scale_row(const std::string& name, std::size_t stations, std::size_t count, bool missions = false) {
+std::string scale_row(const std::string& name, std::size_t stations, std::size_t count, bool missions = false,
+                      const global::GlobalOptions& options = {}) {
   const Scenario sc = generate_instance(layout(name, stations), kNetworkSeed);
   const std::vector<Query> pairs =
       missions ? mission_queries(sc, count, 10000.0, 30000.0, kQuerySeed + 1) : crossing_queries(sc, count, kQuerySeed);
   const double rss_before = peak_rss_mb();
   const double t0 = cpu_seconds();
-  const global::GlobalNetwork net(sc);
+  const global::GlobalNetwork net(sc, options);
   const double prep = cpu_seconds() - t0;
   std::vector<double> ms;
   double feasible = 0.0;
@@ -141,7 +142,8 @@ std::string scale_row(const std::string& name, std::size_t stations, std::size_t
   mean /= static_cast<double>(ms.size());
   const double n = static_cast<double>(pairs.size());
   std::ostringstream os;
-  os << "| " << name << " | " << stations << " | " << fixed(prep, 3) << " | "
+  os << "| " << name << " | " << stations << " | " << (net.uses_corner_graph() ? "corners" : "intervals") << " | "
+     << fixed(prep, 3) << " | "
      << fixed(static_cast<double>(net.memory_bytes()) / 1048576.0, 1) << " | " << fixed(peak_rss_mb(), 1) << " ("
      << fixed(rss_before, 1) << ") | " << fixed(mean, 3) << " | " << fixed(percentile(ms, 0.5), 3) << " | "
      << fixed(percentile(ms, 0.95), 3) << " | " << fixed(percentile(ms, 1.0), 3) << " | " << fixed(ms.front(), 3) << " | "
@@ -296,8 +298,8 @@ int main(int argc, char** argv) {
               "memory (before preprocessing in parentheses), and %zu queries on the network (CPU ms; first:\n"
               "the network's first query, which also sets up the per-thread search storage).\n\n",
               queries);
-  std::printf("| layout | L | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string name : {"hex600", "hex800", "hex1000", "uniform"}) {
     for (std::size_t l : sizes) {
       print_or_fail(in_child([&] { return scale_row(name, l, queries); }, 600), name + " | " + std::to_string(l));
@@ -308,11 +310,25 @@ int main(int argc, char** argv) {
   std::printf("The same networks and columns, with %zu query pairs 10-30 km apart (a UAV mission) instead\n"
               "of crossings of the whole network.\n\n",
               queries);
-  std::printf("| layout | L | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string name : {"hex600", "hex800", "hex1000", "uniform"}) {
     const std::size_t l = sizes.back();
     print_or_fail(in_child([&] { return scale_row(name, l, queries, true); }, 600), name + " | " + std::to_string(l));
+  }
+
+  std::printf("\n## global's two searches side by side\n\n");
+  std::printf("The crossing queries of the first table with each search forced (GlobalOptions::Search):\n"
+              "the corner graph with landmark bounds, and the interval search over the navigation mesh.\n\n");
+  std::printf("| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string name : {"hex1000", "uniform"}) {
+    for (const auto search : {global::GlobalOptions::Search::Corners, global::GlobalOptions::Search::Intervals}) {
+      global::GlobalOptions options;
+      options.search = search;
+      const std::size_t l = sizes.back();
+      print_or_fail(in_child([&] { return scale_row(name, l, queries, false, options); }, 600), name + " | " + std::to_string(l));
+    }
   }
 
   const std::size_t instances = quick ? 3 : 8;

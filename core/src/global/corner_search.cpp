@@ -1,11 +1,12 @@
 // A* over the corner graph (docs/global.md, "The corner graph").
 #include "corner_search.hpp"
 
+#include "radix_heap.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <queue>
 
 namespace cellfly::core::global::detail {
 
@@ -65,24 +66,24 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     const double straight = (graph.corners[static_cast<std::size_t>(v)] - in.goal).norm();
     return use_landmarks ? std::max(straight, in.landmarks->bound(v, goal_landmarks.data())) : straight;
   };
-  using Entry = std::pair<double, int>;  // key g + bound, corner
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  RadixHeap open;  // keys g + bound (consistent: they never fall along a path)
   auto reach = [&](int v, double g, int parent) {
     CornerWorkspace::Label& l = ws.labels[static_cast<std::size_t>(v)];
     if (l.stamp == ws.stamp && l.g <= g) return;
     l = {g, g + bound(v), parent, ws.stamp};
-    open.push({l.key, v});
+    open.push(l.key, v);
     ++stats.nodes_generated;
   };
   for (const auto& [c, d] : in.start_corners) reach(c, d, -1);
   double best = std::numeric_limits<double>::infinity();
   int last = -1;
   while (!open.empty()) {
-    const auto [key, v] = open.top();
+    const auto [key, v] = open.pop();
     if (key >= best) break;
-    open.pop();
     const CornerWorkspace::Label l = ws.labels[static_cast<std::size_t>(v)];
-    if (key > l.key) continue;  // reached more cheaply since
+    // Reached more cheaply since (the heap may have raised a key by a rounding error, so a key
+    // within that of the label's is the label's own).
+    if (key > l.key + 1e-12 * (1.0 + l.key)) continue;
     ++stats.nodes_expanded;
     if (ws.goal_stamp[static_cast<std::size_t>(v)] == ws.stamp) {
       const double through = l.g + ws.to_goal[static_cast<std::size_t>(v)];

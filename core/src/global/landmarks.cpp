@@ -1,11 +1,10 @@
 #include "cellfly/core/global/landmarks.hpp"
 
 #include <algorithm>
-#include <functional>
-#include <queue>
 #include <utility>
 
 #include "cellfly/geometry/disjoint_sets.hpp"
+#include "radix_heap.hpp"
 
 namespace cellfly::core::global {
 
@@ -16,12 +15,11 @@ void distances_from(const geometry::CoverageDecomposition& dec, const geometry::
                     geometry::VisibilityScratch& scratch, std::vector<double>& bend, std::vector<double>& d) {
   bend.assign(graph.corner_count(), Landmarks::kUnreached);  // paths that may bend at the corner reached
   d.assign(graph.corner_count(), Landmarks::kUnreached);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  detail::RadixHeap open;
   const geometry::Vec2& from = graph.corners[static_cast<std::size_t>(source)];
   d[static_cast<std::size_t>(source)] = 0.0;
   bend[static_cast<std::size_t>(source)] = 0.0;
-  open.push({0.0, source});
+  open.push(0.0, source);
   std::vector<int> seen;
   geometry::visible_from_corner(dec, graph, source, tol, scratch, seen);
   for (int c : seen) {
@@ -30,18 +28,17 @@ void distances_from(const geometry::CoverageDecomposition& dec, const geometry::
     d[static_cast<std::size_t>(c)] = std::min(d[static_cast<std::size_t>(c)], len);
     if (graph.taut(c, leg) && len < bend[static_cast<std::size_t>(c)]) {
       bend[static_cast<std::size_t>(c)] = len;
-      open.push({len, c});
+      open.push(len, c);
     }
   }
   while (!open.empty()) {
-    const auto [g, v] = open.top();
-    open.pop();
+    const auto [g, v] = open.pop();
     if (g > bend[static_cast<std::size_t>(v)]) continue;
     for (const geometry::CornerEdge& e : graph.edges_of(v)) {
       const double ng = g + e.length;
       if (ng < bend[static_cast<std::size_t>(e.to)]) {
         bend[static_cast<std::size_t>(e.to)] = ng;
-        open.push({ng, e.to});
+        open.push(ng, e.to);
       }
     }
   }
@@ -80,12 +77,18 @@ Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geo
   std::vector<int> size(static_cast<std::size_t>(parts_count), 0);
   for (int p : part) ++size[static_cast<std::size_t>(p)];
   const int largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-  const int origin = static_cast<int>(std::find(part.begin(), part.end(), largest) - part.begin());
+  // The first landmark: the corner of that part farthest in a straight line from one of its corners.
+  const auto any = static_cast<std::size_t>(std::find(part.begin(), part.end(), largest) - part.begin());
+  int next = static_cast<int>(any);
+  for (std::size_t v = 0; v < n; ++v) {
+    if (part[v] != largest) continue;
+    if ((graph.corners[v] - graph.corners[any]).squaredNorm() > (graph.corners[static_cast<std::size_t>(next)] - graph.corners[any]).squaredNorm()) {
+      next = static_cast<int>(v);
+    }
+  }
   geometry::VisibilityScratch scratch;
   std::vector<double> bend;
   std::vector<double> d;
-  distances_from(dec, graph, tol, origin, scratch, bend, d);
-  int next = farthest(d);
   std::vector<double> nearest(n, Landmarks::kUnreached);
   std::vector<std::vector<double>> from;
   while (from.size() < count && next >= 0 &&
@@ -93,7 +96,7 @@ Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geo
     distances_from(dec, graph, tol, next, scratch, bend, d);
     lm.corners.push_back(next);
     for (std::size_t v = 0; v < n; ++v) nearest[v] = std::min(nearest[v], d[v]);
-    from.push_back(d);
+    from.push_back(std::move(d));
     next = farthest(nearest);
     if (next >= 0 && nearest[static_cast<std::size_t>(next)] == 0.0) break;  // every reached corner is a landmark
   }
