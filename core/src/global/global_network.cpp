@@ -59,7 +59,9 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
     corners_ = geometry::build_corner_graph(dec_, tol_, graph);
   }
   if (corners_) {
-    landmarks_ = choose_landmarks(dec_, *corners_, tol_, options.landmarks);
+    if (corners_->corner_count() >= options.landmarks_from_corners) {
+      landmarks_ = choose_landmarks(dec_, *corners_, tol_, options.landmarks);
+    }
     return;
   }
   nav_ = geometry::build_navigation_mesh(dec_);

@@ -21,6 +21,7 @@ PlanResult solve(const std::vector<Disk>& disks, Vec2 s, Vec2 t) {
   intervals.search = GlobalOptions::Search::Intervals;
   GlobalOptions corners;
   corners.search = GlobalOptions::Search::Corners;
+  corners.landmarks_from_corners = 0;
   const PlanResult by_mesh = GlobalNetwork(disks, {}, intervals).query(s, t);
   PlanResult r = GlobalNetwork(disks, {}, corners).query(s, t);
   EXPECT_EQ(r.status, by_mesh.status);

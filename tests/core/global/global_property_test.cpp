@@ -37,6 +37,7 @@ void check_equal(const std::vector<Disk>& disks, const Vec2& s, const Vec2& t, b
   for (const auto search : {GlobalOptions::Search::Intervals, GlobalOptions::Search::Corners}) {
     GlobalOptions options;
     options.search = search;
+    options.landmarks_from_corners = 0;  // landmark bounds on these small graphs too
     RC_LOG() << (search == GlobalOptions::Search::Corners ? "corner graph\n" : "intervals\n");
     check_equal_with(disks, s, t, same_sequence, options);
   }

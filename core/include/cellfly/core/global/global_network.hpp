@@ -40,6 +40,8 @@ struct GlobalOptions {
   /// Automatic: give up the corner graph once its sweeps follow more cones than this per corner.
   double max_sweep_steps_per_corner = 16.0;
   std::size_t landmarks = 8;  ///< landmark bounds for the corner graph's search (0: straight line only)
+  /// No landmarks on graphs with fewer corners (their searches are short without them).
+  std::size_t landmarks_from_corners = 4096;
 };
 
 /// The exact shortest path inside the union of coverage disks, for many queries on one
