@@ -6,16 +6,28 @@
 
 namespace cellfly::core::global {
 
+namespace {
+
+// The corner graph and its landmarks pay for themselves over many queries; one query is
+// cheapest over the navigation mesh.
+GlobalOptions options_for(std::size_t queries) {
+  GlobalOptions options;
+  if (queries <= 1) options.search = GlobalOptions::Search::Intervals;
+  return options;
+}
+
+}  // namespace
+
 PlanResult GlobalPlanner::plan(const Scenario& scenario) {
   const auto t0 = std::chrono::steady_clock::now();
-  const GlobalNetwork network(scenario);
+  const GlobalNetwork network(scenario, options_for(1));
   PlanResult result = network.query(scenario.start, scenario.goal);
   result.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 
 std::vector<PlanResult> GlobalPlanner::plan_queries(const Scenario& scenario, const std::vector<Query>& queries) {
-  const GlobalNetwork network(scenario);
+  const GlobalNetwork network(scenario, options_for(queries.size()));
   std::vector<PlanResult> out;
   out.reserve(queries.size());
   for (const Query& q : queries) out.push_back(network.query(q.start, q.goal));  // wall time: the query alone
