@@ -99,7 +99,9 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
   out.found = true;
   out.length = best;
   out.bends.push_back(in.goal);
-  for (int v = last; v >= 0; v = ws.labels[static_cast<std::size_t>(v)].parent) out.bends.push_back(graph.corners[static_cast<std::size_t>(v)]);
+  for (int v = last; v >= 0; v = ws.labels[static_cast<std::size_t>(v)].parent) {
+    out.bends.push_back(graph.corners[static_cast<std::size_t>(v)]);
+  }
   out.bends.push_back(in.start);
   std::reverse(out.bends.begin(), out.bends.end());
   out.bends.erase(std::unique(out.bends.begin(), out.bends.end(),

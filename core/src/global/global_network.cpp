@@ -271,8 +271,9 @@ detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goa
 }
 
 std::size_t GlobalNetwork::memory_bytes() const {
-  return dec_.memory_bytes() + (corners_ ? corners_->memory_bytes() : 0) + landmarks_.memory_bytes() + nav_.memory_bytes() + search_mesh_.memory_bytes() + bridges_.memory_bytes() + power_grid_.memory_bytes() +
-         mesh_grid_.memory_bytes() + component_.capacity() * sizeof(int);
+  return dec_.memory_bytes() + (corners_ ? corners_->memory_bytes() : 0) + landmarks_.memory_bytes() + nav_.memory_bytes() +
+         search_mesh_.memory_bytes() + bridges_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
+         component_.capacity() * sizeof(int);
 }
 
 }  // namespace cellfly::core::global

@@ -55,7 +55,8 @@ void distances_from(const geometry::CoverageDecomposition& dec, const geometry::
 int farthest(const std::vector<double>& nearest) {
   int best = -1;
   for (std::size_t v = 0; v < nearest.size(); ++v) {
-    if (nearest[v] != Landmarks::kUnreached && (best < 0 || nearest[v] > nearest[static_cast<std::size_t>(best)])) best = static_cast<int>(v);
+    if (nearest[v] == Landmarks::kUnreached) continue;
+    if (best < 0 || nearest[v] > nearest[static_cast<std::size_t>(best)]) best = static_cast<int>(v);
   }
   return best;
 }
@@ -80,9 +81,11 @@ Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geo
   // The first landmark: the corner of that part farthest in a straight line from one of its corners.
   const auto any = static_cast<std::size_t>(std::find(part.begin(), part.end(), largest) - part.begin());
   int next = static_cast<int>(any);
+  double farthest_so_far = 0.0;
   for (std::size_t v = 0; v < n; ++v) {
-    if (part[v] != largest) continue;
-    if ((graph.corners[v] - graph.corners[any]).squaredNorm() > (graph.corners[static_cast<std::size_t>(next)] - graph.corners[any]).squaredNorm()) {
+    const double d2 = (graph.corners[v] - graph.corners[any]).squaredNorm();
+    if (part[v] == largest && d2 > farthest_so_far) {
+      farthest_so_far = d2;
       next = static_cast<int>(v);
     }
   }

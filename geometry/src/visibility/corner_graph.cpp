@@ -168,7 +168,8 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
     cells_at_corner(dec, dec.portals[static_cast<std::size_t>(portal_of[v])], p, tol, scratch.cells);
     seen.clear();
     visible_corners(dec, g, p, scratch.cells, tol, scratch, seen, !options.full_sweeps);
-    if (static_cast<double>(scratch.steps) > options.max_steps_per_corner * static_cast<double>(v + 1) + allowance) return std::nullopt;
+    const double budget = options.max_steps_per_corner * static_cast<double>(v + 1) + allowance;
+    if (static_cast<double>(scratch.steps) > budget) return std::nullopt;
     for (int w : seen) {
       if (w == static_cast<int>(v)) continue;
       const Vec2& q = g.corners[static_cast<std::size_t>(w)];

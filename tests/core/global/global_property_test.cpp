@@ -38,7 +38,11 @@ void check_equal(const std::vector<Disk>& disks, const Vec2& s, const Vec2& t, b
     GlobalOptions options;
     options.search = search;
     options.landmarks_from_corners = 0;  // landmark bounds on these small graphs too
-    RC_LOG() << (search == GlobalOptions::Search::Corners ? "corner graph\n" : "intervals\n");
+    if (search == GlobalOptions::Search::Corners) {
+      RC_LOG() << "corner graph" << std::endl;
+    } else {
+      RC_LOG() << "intervals" << std::endl;
+    }
     check_equal_with(disks, s, t, same_sequence, options);
   }
 }

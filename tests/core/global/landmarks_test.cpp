@@ -61,7 +61,8 @@ TEST(LandmarksProperty, DistancesAreShortestPathsAndBoundsHold) {
         const geometry::Vec2 goal = host.center + geometry::Vec2(*uniform_in(-350, 351), *uniform_in(-350, 351));
         std::vector<double> to_goal(lm.count(), Landmarks::kUnreached);
         for (std::size_t k = 0; k < lm.count(); ++k) {
-          const auto bf = cellfly::testing::brute_force_shortest_path(disks, g->corners[static_cast<std::size_t>(lm.corners[k])], goal);
+          const geometry::Vec2& from = g->corners[static_cast<std::size_t>(lm.corners[k])];
+          const auto bf = cellfly::testing::brute_force_shortest_path(disks, from, goal);
           if (bf.found) to_goal[k] = bf.length;
         }
         for (std::size_t v = 0; v < g->corner_count(); ++v) {

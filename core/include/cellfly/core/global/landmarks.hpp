@@ -39,10 +39,10 @@ struct Landmarks {
 };
 
 /// `count` landmarks chosen far apart (each the corner farthest from those before; the first, in
-/// the graph's largest connected part, the farthest in a straight line from another corner of it), with one visibility sweep and
-/// one Dijkstra over the graph each: the sweep gives the first legs (which need not be taut at
-/// the landmark), the graph the bends, and its end edges the last legs (which need not be taut
-/// at the corner reached).
+/// the graph's largest connected part, the farthest in a straight line from another corner of
+/// it), with one visibility sweep and one Dijkstra over the graph each: the sweep gives the first
+/// legs (which need not be taut at the landmark), the graph the bends, and its end edges the last
+/// legs (which need not be taut at the corner reached).
 Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geometry::CornerGraph& graph, double tol,
                            std::size_t count);
 
