@@ -45,6 +45,10 @@ void PlanOptionSet::add_to(CLI::App& cmd) {
   cmd.add_option("--q", options.quantisation, "method2: quantisation points per handover region")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--global-search", options.global_search,
+                 "global: auto (one query over the navigation mesh, several by the network), intervals or corners")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "intervals", "corners"}));
 }
 
 core::MethodOptions PlanOptionSet::resolved() const {

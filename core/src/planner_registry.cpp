@@ -16,7 +16,7 @@ std::vector<MethodInfo> method_list() {
       {"visibility", "reference exact optimum: visibility graph on the corners of the coverage union, A*"},
       {"method1", "baseline Method I of Zhang, Zeng and Zhang (2019): centre-distance Dijkstra picks one sequence, handovers optimised exactly"},
       {"method2", "baseline Method II of Zhang, Zeng and Zhang (2019): Q points per lens, joined when a disk contains both, Dijkstra"},
-      {"global", "exact shortest path in the coverage: power-cell decomposition and any-angle interval search"},
+      {"global", "exact shortest path in the coverage at network scale: a corner graph with landmark bounds, or an any-angle interval search"},
   };
 }
 
@@ -39,7 +39,12 @@ std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions
     m.quantisation = o.quantisation;
     return std::make_unique<baselines::Method2Planner>(m);
   }
-  if (name == "global") return std::make_unique<global::GlobalPlanner>();
+  if (name == "global") {
+    if (o.global_search == "auto") return std::make_unique<global::GlobalPlanner>();
+    if (o.global_search == "intervals") return std::make_unique<global::GlobalPlanner>(global::GlobalOptions::Search::Intervals);
+    if (o.global_search == "corners") return std::make_unique<global::GlobalPlanner>(global::GlobalOptions::Search::Corners);
+    throw std::invalid_argument("unknown global search \"" + o.global_search + "\" (known: auto, intervals, corners)");
+  }
   std::string known;
   for (const MethodInfo& m : method_list()) known += (known.empty() ? "" : ", ") + m.name;
   throw std::invalid_argument("unknown method \"" + std::string(name) + "\" (known: " + known + ")");

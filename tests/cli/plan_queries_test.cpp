@@ -53,28 +53,31 @@ json without_timing(json doc) {
 }
 
 // The single plan of one query: the scenario written again with that start and goal.
-json single_plan(const TempDir& dir, const json& query, const std::string& method) {
+json single_plan(const TempDir& dir, const json& query, const std::string& method, const std::string& extra) {
   json sc = json::parse(std::string(kNetwork) + "}");
   sc["start"] = query["start"];
   sc["goal"] = query["goal"];
   const auto file = dir.write("ell.json", sc.dump());
-  const CommandResult r = run_cellfly("plan '" + file.string() + "' --method " + method + " --json -");
+  const CommandResult r = run_cellfly("plan '" + file.string() + "' --method " + method + extra + " --json -");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return json::parse(r.out);
 }
 
-void expect_each_equals_a_single_plan(const std::string& method) {
+// Returns the batch's answers. `extra`: more options for every plan.
+json expect_each_equals_a_single_plan(const std::string& method, const std::string& extra = "") {
   TempDir dir;
   const auto scenario = dir.write("ell.json", std::string(kNetwork) + "}");
   const auto queries = dir.write("q.json", kQueries);
   const CommandResult r =
-      run_cellfly("plan '" + scenario.string() + "' --method " + method + " --queries '" + queries.string() + "' --json -");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+      run_cellfly("plan '" + scenario.string() + "' --method " + method + extra + " --queries '" + queries.string() + "' --json -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (r.exit_code != 0) return {};
   const json doc = json::parse(r.out);
   EXPECT_EQ(doc["method"], method);
   EXPECT_EQ(doc["scenario"], "ell");
   const json list = json::parse(kQueries);
-  ASSERT_EQ(doc["queries"].size(), list.size());
+  EXPECT_EQ(doc["queries"].size(), list.size());
+  if (doc["queries"].size() != list.size()) return {};
   // The human summary on stderr: a header and one line per query.
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), static_cast<long>(list.size()) + 1);
   EXPECT_NE(r.err.find("query 4: "), std::string::npos);
@@ -86,14 +89,39 @@ void expect_each_equals_a_single_plan(const std::string& method) {
     got.erase("start");
     got.erase("goal");
     got["scenario"] = "ell";
-    expect_same_json(without_timing(got), without_timing(single_plan(dir, list[i], method)), "query");
+    expect_same_json(without_timing(got), without_timing(single_plan(dir, list[i], method, extra)), "query");
   }
   EXPECT_TRUE(doc["queries"][0]["feasible"].get<bool>());
   EXPECT_EQ(doc["queries"][3]["reason"], "disconnected");
   EXPECT_EQ(doc["queries"][4]["reason"], "start-uncovered");
+  return doc;
 }
 
 TEST(PlanQueries, GlobalAnswersEachQueryAsASinglePlanWould) { expect_each_equals_a_single_plan("global"); }
+
+// Either search, forced for every plan, answers as a single plan with it would, and the two
+// agree (the same plans to 1e-9; the network search itself is compared with visibility in
+// tests/core/global).
+TEST(PlanQueries, GlobalSearchesChosenOnTheCommandLineAgree) {
+  const json by_mesh = expect_each_equals_a_single_plan("global", " --global-search intervals");
+  const json by_corners = expect_each_equals_a_single_plan("global", " --global-search corners");
+  ASSERT_FALSE(by_mesh.is_null());
+  ASSERT_FALSE(by_corners.is_null());
+  ASSERT_EQ(by_mesh["queries"].size(), by_corners["queries"].size());
+  for (std::size_t i = 0; i < by_mesh["queries"].size(); ++i) {
+    SCOPED_TRACE(i);
+    expect_same_json(without_timing(by_mesh["queries"][i]), without_timing(by_corners["queries"][i]), "query");
+  }
+}
+
+TEST(PlanQueries, UnknownGlobalSearchExitsTwo) {
+  TempDir dir;
+  const auto scenario = dir.write("ell.json", std::string(kNetwork) + "}");
+  const CommandResult r = run_cellfly("plan '" + scenario.string() + "' --method global --global-search fastest");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("--global-search"), std::string::npos) << r.err;
+}
 TEST(PlanQueries, PaperPlansEachQuerySeparately) { expect_each_equals_a_single_plan("paper"); }
 
 TEST(PlanQueries, QueriesInsideTheScenario) {

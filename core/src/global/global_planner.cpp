@@ -6,17 +6,17 @@
 
 namespace cellfly::core::global {
 
-namespace {
-
 // The corner graph and its landmarks pay for themselves over many queries; one query is
 // cheapest over the navigation mesh.
-GlobalOptions options_for(std::size_t queries) {
+GlobalOptions GlobalPlanner::options_for(std::size_t queries) const {
   GlobalOptions options;
-  if (queries <= 1) options.search = GlobalOptions::Search::Intervals;
+  if (search_) {
+    options.search = *search_;
+  } else if (queries <= 1) {
+    options.search = GlobalOptions::Search::Intervals;
+  }
   return options;
 }
-
-}  // namespace
 
 PlanResult GlobalPlanner::plan(const Scenario& scenario) {
   const auto t0 = std::chrono::steady_clock::now();

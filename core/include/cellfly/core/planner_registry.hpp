@@ -20,6 +20,9 @@ struct MethodOptions {
   std::size_t max_sequences = 200000;  ///< paper: cap on sequences evaluated
   std::size_t max_expansions = 2000000;///< paper: cap on partial sequences expanded
   int quantisation = 8;                ///< method2: points per lens (Q)
+  /// global: "auto" (one query over the navigation mesh, several by GlobalOptions' automatic
+  /// choice), "intervals" or "corners" (that search for every plan)
+  std::string global_search = "auto";
 };
 
 struct MethodInfo {

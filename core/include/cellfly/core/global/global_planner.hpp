@@ -1,5 +1,8 @@
 #pragma once
 
+#include <optional>
+
+#include "cellfly/core/global/global_network.hpp"
 #include "cellfly/core/planner.hpp"
 
 namespace cellfly::core::global {
@@ -11,9 +14,16 @@ namespace cellfly::core::global {
 /// GlobalNetwork.
 class GlobalPlanner final : public Planner {
  public:
+  GlobalPlanner() = default;
+  /// Every plan with this search.
+  explicit GlobalPlanner(GlobalOptions::Search search) : search_(search) {}
   [[nodiscard]] std::string name() const override { return "global"; }
   PlanResult plan(const Scenario& scenario) override;
   std::vector<PlanResult> plan_queries(const Scenario& scenario, const std::vector<Query>& queries) override;
+
+ private:
+  std::optional<GlobalOptions::Search> search_;  // none: chosen by the number of queries
+  [[nodiscard]] GlobalOptions options_for(std::size_t queries) const;
 };
 
 }  // namespace cellfly::core::global
