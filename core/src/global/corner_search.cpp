@@ -104,10 +104,7 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
   }
   out.bends.push_back(in.start);
   std::reverse(out.bends.begin(), out.bends.end());
-  out.bends.erase(std::unique(out.bends.begin(), out.bends.end(),
-                              [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= in.tol; }),
-                  out.bends.end());
-  if (out.bends.size() == 1) out.bends.push_back(in.goal);
+  out.drop_repeated_bends(in.tol, in.goal);  // the start may be a corner
   return out;
 }
 

@@ -12,6 +12,7 @@
 
 #include "cellfly/core/scenario_error.hpp"
 #include "cellfly/geometry/huge_pages.hpp"
+#include "cellfly/geometry/parameter_clip.hpp"
 #include "cellfly/geometry/segment_disk.hpp"
 
 namespace cellfly::core::global::detail {
@@ -19,6 +20,7 @@ namespace cellfly::core::global::detail {
 namespace {
 
 using geometry::cross;
+using geometry::keep_non_negative;
 using geometry::Portal;
 
 // A root (the start or a corner) and the interval [lo, hi] of a portal's parameter that it
@@ -70,24 +72,6 @@ Via best_via(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& t) {
   const double u = cross(pt, p - a) / den;
   if (u < 0.0 || u > 1.0) return ends;
   return {pt.norm(), a + u * ab, true};
-}
-
-// Restricts [lo, hi] to the parameters s in [0, 1] where f0 + s (f1 - f0) >= -eps.
-void keep_non_negative(double& lo, double& hi, double f0, double f1, double eps) {
-  const bool in0 = f0 >= -eps;
-  const bool in1 = f1 >= -eps;
-  if (in0 && in1) return;
-  if (!in0 && !in1) {
-    lo = 1.0;
-    hi = 0.0;
-    return;
-  }
-  const double s = (-eps - f0) / (f1 - f0);
-  if (in1) {
-    lo = std::max(lo, s);
-  } else {
-    hi = std::min(hi, s);
-  }
 }
 
 // Per-thread storage reused by successive searches (no allocation or clearing per query):
@@ -494,8 +478,8 @@ class IntervalSearch {
       // through a point shared by several cells leak into all of them, round and round.
       double lo = 0.0;
       double hi = 1.0;
-      keep_non_negative(lo, hi, r0, r1, 0.0);
-      keep_non_negative(lo, hi, -l0, -l1, 0.0);
+      keep_non_negative(lo, hi, r0, r1);
+      keep_non_negative(lo, hi, -l0, -l1);
       if (lo <= hi) emit(n.root_id, n.root, n.g, pi, lo, hi, next, index);
       // A corner end on the cone's edge (within tolerance) is kept as a point, where the
       // path may go on by turning: rounding must not hide it from both neighbouring cones.
@@ -511,13 +495,13 @@ class IntervalSearch {
       if (turn_r) {
         lo = 0.0;
         hi = 1.0;
-        keep_non_negative(lo, hi, -r0, -r1, 0.0);
+        keep_non_negative(lo, hi, -r0, -r1);
         if (lo <= hi && !only_point(p, lo, hi, r)) emit(r_id, r, g_r, pi, lo, hi, next, index);
       }
       if (turn_l) {
         lo = 0.0;
         hi = 1.0;
-        keep_non_negative(lo, hi, l0, l1, 0.0);
+        keep_non_negative(lo, hi, l0, l1);
         if (lo <= hi && !only_point(p, lo, hi, l)) emit(l_id, l, g_l, pi, lo, hi, next, index);
       }
     });
@@ -552,11 +536,8 @@ SearchPath interval_search(const SearchInput& input, QueryStats& stats) {
   std::reverse(out.bends.begin(), out.bends.end());
   if (!meeting.straight) out.bends.push_back(meeting.point);
   backward.roots_to_origin(meeting.backward, out.bends);
-  // Drop repeated points (a zero-length turn keeps its root, a meeting may be at a root).
-  out.bends.erase(std::unique(out.bends.begin(), out.bends.end(),
-                              [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= input.tol; }),
-                  out.bends.end());
-  if (out.bends.size() == 1) out.bends.push_back(input.goal);  // start == goal
+  // A zero-length turn keeps its root, a meeting may be at a root.
+  out.drop_repeated_bends(input.tol, input.goal);
   return out;
 }
 

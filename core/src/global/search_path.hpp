@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "cellfly/core/global/global_network.hpp"
@@ -11,6 +12,14 @@ struct SearchPath {
   bool found = false;
   double length = 0.0;      ///< the optimum
   std::vector<Vec2> bends;  ///< start, the corners where the path bends, goal
+
+  /// Drops repeated points (within tol) from the bends, keeping start and goal even when they
+  /// coincide.
+  void drop_repeated_bends(double tol, const Vec2& goal) {
+    bends.erase(std::unique(bends.begin(), bends.end(), [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= tol; }),
+                bends.end());
+    if (bends.size() == 1) bends.push_back(goal);  // start == goal
+  }
 };
 
 }  // namespace cellfly::core::global::detail

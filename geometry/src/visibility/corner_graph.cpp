@@ -4,29 +4,12 @@
 #include <cmath>
 #include <utility>
 
+#include "cellfly/geometry/parameter_clip.hpp"
 #include "cellfly/geometry/segment_disk.hpp"
 
 namespace cellfly::geometry {
 
 namespace {
-
-// Restricts [lo, hi] to the parameters s in [0, 1] where f0 + s (f1 - f0) >= 0.
-void keep_non_negative(double& lo, double& hi, double f0, double f1) {
-  const bool in0 = f0 >= 0.0;
-  const bool in1 = f1 >= 0.0;
-  if (in0 && in1) return;
-  if (!in0 && !in1) {
-    lo = 1.0;
-    hi = 0.0;
-    return;
-  }
-  const double s = -f0 / (f1 - f0);
-  if (in1) {
-    lo = std::max(lo, s);
-  } else {
-    hi = std::min(hi, s);
-  }
-}
 
 CornerWedge wedge_at(const Vec2& corner, const Vec2& centre_a, const Vec2& centre_b) {
   const Vec2 a = centre_a - corner;
@@ -53,6 +36,26 @@ void cells_at_corner(const CoverageDecomposition& dec, const Portal& own, const 
       const int other = p.other(cells[k]);
       if (std::find(cells.begin(), cells.end(), other) == cells.end()) cells.push_back(other);
     }
+  }
+}
+
+// Compressed rows of directed segments from (from, to) pairs, each also the other way when
+// `both_ways`, in the order of the pairs.
+void rows_of(const std::vector<Vec2>& corners, const std::vector<std::pair<int, int>>& pairs, bool both_ways,
+             std::vector<int>& offsets, std::vector<CornerEdge>& edges) {
+  const std::size_t n = corners.size();
+  offsets.assign(n + 1, 0);
+  for (const auto& [a, b] : pairs) {
+    ++offsets[static_cast<std::size_t>(a) + 1];
+    if (both_ways) ++offsets[static_cast<std::size_t>(b) + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) offsets[v + 1] += offsets[v];
+  edges.resize(static_cast<std::size_t>(offsets[n]));
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (const auto& [a, b] : pairs) {
+    const double len = (corners[static_cast<std::size_t>(a)] - corners[static_cast<std::size_t>(b)]).norm();
+    edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = {b, len};
+    if (both_ways) edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = {a, len};
   }
 }
 
@@ -193,28 +196,8 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
     std::sort(end_pairs.begin(), end_pairs.end());
     end_pairs.erase(std::unique(end_pairs.begin(), end_pairs.end()), end_pairs.end());
   }
-  g.end_offsets.assign(n + 1, 0);
-  for (const auto& [from, to] : end_pairs) ++g.end_offsets[static_cast<std::size_t>(from) + 1];
-  for (std::size_t v = 0; v < n; ++v) g.end_offsets[v + 1] += g.end_offsets[v];
-  g.end_edges.resize(end_pairs.size());
-  std::vector<int> end_fill(g.end_offsets.begin(), g.end_offsets.end() - 1);
-  for (const auto& [from, to] : end_pairs) {
-    const double len = (g.corners[static_cast<std::size_t>(from)] - g.corners[static_cast<std::size_t>(to)]).norm();
-    g.end_edges[static_cast<std::size_t>(end_fill[static_cast<std::size_t>(from)]++)] = {to, len};
-  }
-  g.offsets.assign(n + 1, 0);
-  for (const auto& [a, b] : pairs) {
-    ++g.offsets[static_cast<std::size_t>(a) + 1];
-    ++g.offsets[static_cast<std::size_t>(b) + 1];
-  }
-  for (std::size_t v = 0; v < n; ++v) g.offsets[v + 1] += g.offsets[v];
-  g.edges.resize(2 * pairs.size());
-  std::vector<int> fill(g.offsets.begin(), g.offsets.end() - 1);
-  for (const auto& [a, b] : pairs) {
-    const double len = (g.corners[static_cast<std::size_t>(a)] - g.corners[static_cast<std::size_t>(b)]).norm();
-    g.edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = {b, len};
-    g.edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = {a, len};
-  }
+  rows_of(g.corners, end_pairs, false, g.end_offsets, g.end_edges);
+  rows_of(g.corners, pairs, true, g.offsets, g.edges);
   return g;
 }
 
