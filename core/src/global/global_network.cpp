@@ -253,7 +253,7 @@ detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goa
   auto taut_seen = [&](const Vec2& p, const std::vector<int>& cells, std::vector<std::pair<int, double>>& out,
                        std::vector<std::pair<int, double>>* all) {
     seen.clear();
-    geometry::visible_corners(dec_, *corners_, p, cells, tol_, scratch, seen);
+    geometry::visible_corners(*corners_, p, cells, tol_, scratch, seen);
     for (int c : seen) {
       const Vec2 d = corners_->corners[static_cast<std::size_t>(c)] - p;
       if (all != nullptr) all->emplace_back(c, d.norm());

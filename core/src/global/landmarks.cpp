@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "cellfly/geometry/disjoint_sets.hpp"
+#include "cellfly/geometry/huge_pages.hpp"
 #include "radix_heap.hpp"
 
 namespace cellfly::core::global {
@@ -14,6 +15,7 @@ namespace {
 void distances_from(const geometry::CoverageDecomposition& dec, const geometry::CornerGraph& graph, double tol, int source,
                     geometry::VisibilityScratch& scratch, std::vector<double>& bend, std::vector<double>& d) {
   bend.assign(graph.corner_count(), Landmarks::kUnreached);  // paths that may bend at the corner reached
+  if (d.capacity() < graph.corner_count()) geometry::reserve_in_huge_pages(d, graph.corner_count());
   d.assign(graph.corner_count(), Landmarks::kUnreached);
   detail::RadixHeap open;
   const geometry::Vec2& from = graph.corners[static_cast<std::size_t>(source)];
@@ -104,6 +106,7 @@ Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geo
     if (next >= 0 && nearest[static_cast<std::size_t>(next)] == 0.0) break;  // every reached corner is a landmark
   }
   const std::size_t k = lm.corners.size();
+  geometry::reserve_in_huge_pages(lm.distances, n * k);
   lm.distances.resize(n * k);
   for (std::size_t v = 0; v < n; ++v) {
     for (std::size_t j = 0; j < k; ++j) lm.distances[v * k + j] = from[j][v];

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "cellfly/geometry/cell_sides.hpp"
+#include "cellfly/geometry/huge_pages.hpp"
 #include "cellfly/geometry/parameter_clip.hpp"
 #include "cellfly/geometry/segment_disk.hpp"
 
@@ -50,6 +52,7 @@ void rows_of(const std::vector<Vec2>& corners, const std::vector<std::pair<int, 
     if (both_ways) ++offsets[static_cast<std::size_t>(b) + 1];
   }
   for (std::size_t v = 0; v < n; ++v) offsets[v + 1] += offsets[v];
+  reserve_in_huge_pages(edges, static_cast<std::size_t>(offsets[n]));
   edges.resize(static_cast<std::size_t>(offsets[n]));
   std::vector<int> fill(offsets.begin(), offsets.end() - 1);
   for (const auto& [a, b] : pairs) {
@@ -61,9 +64,8 @@ void rows_of(const std::vector<Vec2>& corners, const std::vector<std::pair<int, 
 
 }  // namespace
 
-void visible_corners(const CoverageDecomposition& dec, const CornerGraph& graph, const Vec2& p,
-                     std::span<const int> cells, double tol, VisibilityScratch& scratch, std::vector<int>& out,
-                     bool upper_half) {
+void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const int> cells, double tol,
+                     VisibilityScratch& scratch, std::vector<int>& out, bool upper_half) {
   if (scratch.seen.size() < graph.corner_count()) {
     scratch.seen.assign(graph.corner_count(), 0);
     scratch.stamp = 0;
@@ -72,90 +74,94 @@ void visible_corners(const CoverageDecomposition& dec, const CornerGraph& graph,
     std::fill(scratch.seen.begin(), scratch.seen.end(), 0U);
     scratch.stamp = 1;
   }
-  auto corner = [&](int k, int end) { return graph.corner_of_end[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(end)]; };
   auto mark = [&](int c) {
     if (c < 0 || scratch.seen[static_cast<std::size_t>(c)] == scratch.stamp) return;
     scratch.seen[static_cast<std::size_t>(c)] = scratch.stamp;
     out.push_back(c);
   };
+  const CellSides& sides = graph.sides;
   auto& stack = scratch.stack;
   stack.clear();
   // The start cells are convex and hold p: all of each is seen.
   for (int cell : cells) {
-    for (int pi : dec.portals_of(cell)) {
-      const Portal& q = dec.portals[static_cast<std::size_t>(pi)];
-      if (!upper_half || q.end0.y() >= p.y()) mark(corner(pi, 0));
-      if (!upper_half || q.end1.y() >= p.y()) mark(corner(pi, 1));
-      const int next = q.other(cell);
-      if (std::find(cells.begin(), cells.end(), next) != cells.end()) continue;
+    for (const CellSide& q : sides.of(cell)) {
+      if (!upper_half || q.end0.y() >= p.y()) mark(q.corner0);
+      if (!upper_half || q.end1.y() >= p.y()) mark(q.corner1);
+      if (std::find(cells.begin(), cells.end(), q.next) != cells.end()) continue;
       if (point_segment_distance(p, q.end0, q.end1) <= tol) continue;  // p is on it
       double lo = 0.0;
       double hi = 1.0;
       if (upper_half) keep_non_negative(lo, hi, q.end0.y() - p.y(), q.end1.y() - p.y());
-      if (lo < hi) stack.push_back({pi, lo, hi, next});
+      if (lo < hi) stack.push_back({q.point(lo), q.point(hi), q.twin, q.next_begin, q.next_sides});
     }
   }
   while (!stack.empty()) {
     const VisibilityScratch::Cone n = stack.back();
     stack.pop_back();
     ++scratch.steps;
-    const Portal& through = dec.portals[static_cast<std::size_t>(n.portal)];
-    const Vec2 da = through.point(n.lo) - p;
-    const Vec2 db = through.point(n.hi) - p;
+    const Vec2 da = n.a - p;
+    const Vec2 db = n.b - p;
     const double c = cross(da, db);
-    if (std::abs(c) <= tol * std::max(da.norm(), db.norm())) continue;  // seen edge-on: a ray
+    const double na = da.norm();
+    const double nb = db.norm();
+    if (std::abs(c) <= tol * std::max(na, nb)) continue;  // seen edge-on: a ray
     const Vec2 dr = c > 0.0 ? da : db;  // the cone's right and left rays
     const Vec2 dl = c > 0.0 ? db : da;
-    const double eps_r = tol * dr.norm();
-    const double eps_l = tol * dl.norm();
-    for (int pi : dec.portals_of(n.next)) {
-      if (pi == n.portal) continue;
-      const Portal& q = dec.portals[static_cast<std::size_t>(pi)];
+    const double eps_r = tol * (c > 0.0 ? na : nb);
+    const double eps_l = tol * (c > 0.0 ? nb : na);
+    const auto first = static_cast<std::size_t>(n.begin);
+    const auto last = first + static_cast<std::size_t>(n.count);
+    for (std::size_t j = first; j < last; ++j) {
+      if (j == static_cast<std::size_t>(n.twin)) continue;
+      const CellSide& q = sides.sides[j];
       const double r0 = cross(dr, q.end0 - p);
       const double r1 = cross(dr, q.end1 - p);
       const double l0 = cross(dl, q.end0 - p);
       const double l1 = cross(dl, q.end1 - p);
       // Corners on the cone's edges (within tolerance) are seen: the ray grazes them.
-      if (r0 >= -eps_r && l0 <= eps_l) mark(corner(pi, 0));
-      if (r1 >= -eps_r && l1 <= eps_l) mark(corner(pi, 1));
-      const int next = q.other(n.next);
-      if (dec.portals_of(next).size() <= 1) continue;  // a dead end: its corners are q's ends
+      if (r0 >= -eps_r && l0 <= eps_l) mark(q.corner0);
+      if (r1 >= -eps_r && l1 <= eps_l) mark(q.corner1);
+      if (q.next_sides <= 1) continue;  // a dead end: its corners are q's ends
       double lo = 0.0;
       double hi = 1.0;
       keep_non_negative(lo, hi, r0, r1);
       keep_non_negative(lo, hi, -l0, -l1);
-      if (lo < hi && (hi - lo) * q.length() > tol) stack.push_back({pi, lo, hi, next});
+      if (lo < hi && (hi - lo) * q.length > tol) stack.push_back({q.point(lo), q.point(hi), q.twin, q.next_begin, q.next_sides});
     }
   }
 }
 
 void visible_from_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,
                          VisibilityScratch& scratch, std::vector<int>& out) {
-  const auto at = std::find(graph.corner_of_end.begin(), graph.corner_of_end.end(), c);
-  const auto portal = static_cast<std::size_t>((at - graph.corner_of_end.begin()) / 2);
+  const auto portal = static_cast<std::size_t>(graph.portal_of[static_cast<std::size_t>(c)]);
   const Vec2& p = graph.corners[static_cast<std::size_t>(c)];
   cells_at_corner(dec, dec.portals[portal], p, tol, scratch.cells);
   const std::size_t first = out.size();
-  visible_corners(dec, graph, p, scratch.cells, tol, scratch, out);
+  visible_corners(graph, p, scratch.cells, tol, scratch, out);
   out.erase(std::remove(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), c), out.end());
 }
 
 std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, double tol, const CornerGraphOptions& options) {
   CornerGraph g;
-  g.corner_of_end.assign(2 * dec.portals.size(), -1);
-  std::vector<int> portal_of;  // corner -> its portal
-  for (std::size_t k = 0; k < dec.portals.size(); ++k) {
-    const Portal& p = dec.portals[k];
-    for (int end = 0; end < 2; ++end) {
-      if (!(end == 0 ? p.corner0 : p.corner1)) continue;
-      const Vec2 at = end == 0 ? p.end0 : p.end1;
-      g.corner_of_end[2 * k + static_cast<std::size_t>(end)] = static_cast<int>(g.corners.size());
-      g.corners.push_back(at);
-      g.wedges.push_back(wedge_at(at, dec.disks[static_cast<std::size_t>(p.cell_a)].center,
-                                  dec.disks[static_cast<std::size_t>(p.cell_b)].center));
-      portal_of.push_back(static_cast<int>(k));
+  // Corners numbered cell by cell in Z-order, so that the sweeps of consecutive corners, and
+  // the corners they mark, are near in memory.
+  std::vector<int> corner_of_end(2 * dec.portals.size(), -1);
+  for (int cell : cells_in_z_order(dec)) {
+    for (int pi : dec.portals_of(cell)) {
+      const auto k = static_cast<std::size_t>(pi);
+      const Portal& p = dec.portals[k];
+      for (int end = 0; end < 2; ++end) {
+        if (!(end == 0 ? p.corner0 : p.corner1) || corner_of_end[2 * k + static_cast<std::size_t>(end)] >= 0) continue;
+        const Vec2 at = end == 0 ? p.end0 : p.end1;
+        corner_of_end[2 * k + static_cast<std::size_t>(end)] = static_cast<int>(g.corners.size());
+        g.corners.push_back(at);
+        g.wedges.push_back(wedge_at(at, dec.disks[static_cast<std::size_t>(p.cell_a)].center,
+                                    dec.disks[static_cast<std::size_t>(p.cell_b)].center));
+        g.portal_of.push_back(pi);
+      }
     }
   }
+  g.sides = cell_sides(dec, corner_of_end);
   const std::size_t n = g.corners.size();
   // The budget is checked as the sweeps go (with a start-up allowance), so that open coverage
   // is given up after a few of its corners.
@@ -164,13 +170,15 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
   // corner sweeps all round.
   std::vector<std::pair<int, int>> pairs;
   std::vector<std::pair<int, int>> end_pairs;  // (the taut end, the other)
+  reserve_in_huge_pages(pairs, 8 * n);
+  reserve_in_huge_pages(end_pairs, 8 * n);
   VisibilityScratch scratch;
   std::vector<int> seen;
   for (std::size_t v = 0; v < n; ++v) {
     const Vec2& p = g.corners[v];
-    cells_at_corner(dec, dec.portals[static_cast<std::size_t>(portal_of[v])], p, tol, scratch.cells);
+    cells_at_corner(dec, dec.portals[static_cast<std::size_t>(g.portal_of[v])], p, tol, scratch.cells);
     seen.clear();
-    visible_corners(dec, g, p, scratch.cells, tol, scratch, seen, !options.full_sweeps);
+    visible_corners(g, p, scratch.cells, tol, scratch, seen, !options.full_sweeps);
     const double budget = options.max_steps_per_corner * static_cast<double>(v + 1) + allowance;
     if (static_cast<double>(scratch.steps) > budget) return std::nullopt;
     for (int w : seen) {

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "cellfly/geometry/cell_sides.hpp"
 #include "cellfly/geometry/coverage_decomposition.hpp"
 
 namespace cellfly::geometry {
@@ -35,7 +36,8 @@ struct CornerEdge {
 struct CornerGraph {
   std::vector<Vec2> corners;
   std::vector<CornerWedge> wedges;
-  std::vector<int> corner_of_end;  ///< 2 * portal + end (decomposition portals) -> corner id, or -1
+  std::vector<int> portal_of;  ///< corner -> the decomposition portal it ends
+  CellSides sides;             ///< the decomposition's cells' sides, with corner ids, for the sweeps
   std::vector<int> offsets;        ///< edges of corner c: edges[offsets[c] .. offsets[c + 1])
   std::vector<CornerEdge> edges;   ///< both directions of every segment
   /// Segments in the coverage that are taut at one end only: from that end, a path may take
@@ -65,7 +67,7 @@ struct CornerGraph {
   }
   [[nodiscard]] std::size_t memory_bytes() const {
     return corners.capacity() * sizeof(Vec2) + wedges.capacity() * sizeof(CornerWedge) +
-           (corner_of_end.capacity() + offsets.capacity() + end_offsets.capacity()) * sizeof(int) +
+           (portal_of.capacity() + offsets.capacity() + end_offsets.capacity()) * sizeof(int) + sides.memory_bytes() +
            (edges.capacity() + end_edges.capacity()) * sizeof(CornerEdge);
   }
 };
@@ -73,10 +75,11 @@ struct CornerGraph {
 /// Scratch storage of visibility sweeps, reused from one sweep to the next.
 struct VisibilityScratch {
   struct Cone {
-    int portal;
-    double lo;
-    double hi;
-    int next;
+    Vec2 a;     // the cone's two rays pass through a and b, on the side it enters by
+    Vec2 b;
+    int twin;   // that side's index in CornerGraph::sides (seen from the cell entered)
+    int begin;  // the cell entered: its sides' first index and count
+    int count;
   };
   std::vector<std::uint32_t> seen;
   std::uint32_t stamp = 0;
@@ -86,10 +89,11 @@ struct VisibilityScratch {
 };
 
 /// Appends to `out` every corner that the point p sees (the segment stays in the coverage), each
-/// once: a sweep of cones from p through the convex power cells, starting from `cells` (the
-/// cells whose closure holds p, seen whole). With `upper_half`, only the corners q with q.y >= p.y
-/// are looked for (some of those with q.y == p.y may be missed or repeated from the other end).
-void visible_corners(const CoverageDecomposition& dec, const CornerGraph& graph, const Vec2& p,
+/// once: a sweep of cones from p through the convex power cells (graph.sides), starting from
+/// `cells` (the cells whose closure holds p, seen whole). With `upper_half`, only the corners q
+/// with q.y >= p.y are looked for (some of those with q.y == p.y may be missed or repeated from
+/// the other end).
+void visible_corners(const CornerGraph& graph, const Vec2& p,
                      std::span<const int> cells, double tol, VisibilityScratch& scratch, std::vector<int>& out,
                      bool upper_half = false);
 
@@ -103,7 +107,7 @@ struct CornerGraphOptions {
   /// Give up (nullopt) once the sweeps have followed more cones than this many per corner swept
   /// so far (after an allowance of a thousand corners' worth): on
   /// open coverage every corner sees hundreds of others and the graph is large and slow to build.
-  double max_steps_per_corner = 16.0;
+  double max_steps_per_corner = 160.0;
   /// Sweep each corner's whole surroundings instead of its upper half-plane (twice the work;
   /// the same graph, for tests).
   bool full_sweeps = false;

@@ -38,7 +38,7 @@ struct GlobalOptions {
   };
   Search search = Search::Automatic;
   /// Automatic: give up the corner graph once its sweeps follow more cones than this per corner.
-  double max_sweep_steps_per_corner = 16.0;
+  double max_sweep_steps_per_corner = 160.0;
   std::size_t landmarks = 8;  ///< landmark bounds for the corner graph's search (0: straight line only)
   /// No landmarks on graphs with fewer corners (their searches are short without them).
   std::size_t landmarks_from_corners = 4096;
