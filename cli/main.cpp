@@ -4,10 +4,12 @@
 
 #include "cellfly/core/io/atomic_file.hpp"
 #include "cellfly/core/scenario_error.hpp"
+#include "cellfly/geometry/huge_pages.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
+  cellfly::geometry::restart_with_huge_page_malloc(argv);
   CLI::App app{"cellfly: minimum-time trajectories for cellular-connected UAVs, with exact verification"};
   app.set_version_flag("--version", std::string("cellfly ") + CELLFLY_VERSION);
   app.require_subcommand(1);

@@ -31,7 +31,7 @@ if(CELLFLY_BUILD_CLI)
     else()
       set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cli/example_programs_test.cpp PROPERTIES HEADER_FILE_ONLY ON)
     endif()
-    target_compile_definitions(test_cli PRIVATE CELLFLY_EXE="$<TARGET_FILE:cellfly>")
+    target_compile_definitions(test_cli PRIVATE CELLFLY_EXE="$<TARGET_FILE:cellfly>" CELLFLY_VERSION="${PROJECT_VERSION}")
   endif()
 endif()
 

@@ -4,6 +4,9 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #endif
 
 namespace cellfly::geometry {
@@ -19,6 +22,16 @@ void advise_huge_pages(const void* p, std::size_t bytes) {
 #else
   (void)p;
   (void)bytes;
+#endif
+}
+
+void restart_with_huge_page_malloc(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  if (std::getenv("GLIBC_TUNABLES") != nullptr) return;
+  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 0) != 0) return;
+  execv("/proc/self/exe", argv);  // returns only on failure: go on in this process
+#else
+  (void)argv;
 #endif
 }
 

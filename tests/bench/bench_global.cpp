@@ -28,6 +28,7 @@
 #include "cellfly/core/global/global_network.hpp"
 #include "cellfly/core/planner_registry.hpp"
 #include "cellfly/core/scenario_error.hpp"
+#include "cellfly/geometry/huge_pages.hpp"
 
 namespace {
 
@@ -288,6 +289,7 @@ void print_or_fail(const std::optional<std::string>& row, const std::string& wha
 }  // namespace
 
 int main(int argc, char** argv) {
+  cellfly::geometry::restart_with_huge_page_malloc(argv);  // as the command line does
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1000, 10000}
                                                : std::vector<std::size_t>{1000, 10000, 100000};

@@ -50,13 +50,13 @@ class TempDir {
 };
 
 /// Runs the built cellfly with `args` (a shell-quoted string), capturing stdout, stderr and
-/// the exit code.
-inline CommandResult run_cellfly(const std::string& args) {
+/// the exit code; `prefix` goes before the program (as "env -u NAME").
+inline CommandResult run_cellfly(const std::string& args, const std::string& prefix = "") {
   static const TempDir scratch;
   static int counter = 0;
   const auto out_path = scratch.path() / ("out" + std::to_string(counter) + ".txt");
   const auto err_path = scratch.path() / ("err" + std::to_string(counter++) + ".txt");
-  const std::string cmd = std::string("'") + CELLFLY_EXE + "' " + args + " > '" + out_path.string() + "' 2> '" +
+  const std::string cmd = prefix + " '" + CELLFLY_EXE + "' " + args + " > '" + out_path.string() + "' 2> '" +
                           err_path.string() + "' < /dev/null";
   const int status = std::system(cmd.c_str());
   CommandResult r;

@@ -60,7 +60,9 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
   }
   if (corners_) {
     if (corners_->corner_count() >= options.landmarks_from_corners) {
-      landmarks_ = choose_landmarks(dec_, *corners_, tol_, options.landmarks);
+      const std::size_t count = options.landmarks ? *options.landmarks
+                                                  : automatic_landmark_count(*corners_, options.landmark_budget);
+      landmarks_ = choose_landmarks(dec_, *corners_, tol_, count);
     }
     return;
   }

@@ -1,6 +1,7 @@
 #include "cellfly/core/global/landmarks.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "cellfly/geometry/disjoint_sets.hpp"
@@ -11,20 +12,31 @@ namespace cellfly::core::global {
 
 namespace {
 
-// Shortest-path distances in the coverage from corner `source` to every corner.
-void distances_from(const geometry::CoverageDecomposition& dec, const geometry::CornerGraph& graph, double tol, int source,
-                    geometry::VisibilityScratch& scratch, std::vector<double>& bend, std::vector<double>& d) {
-  bend.assign(graph.corner_count(), Landmarks::kUnreached);  // paths that may bend at the corner reached
-  if (d.capacity() < graph.corner_count()) geometry::reserve_in_huge_pages(d, graph.corner_count());
-  d.assign(graph.corner_count(), Landmarks::kUnreached);
+// What the landmarks' searches reuse from one to the next: fresh memory is slow to touch.
+struct Work {
   detail::RadixHeap open;
+  geometry::VisibilityScratch scratch;
+  std::vector<int> seen;
+  std::vector<double> bend;  // paths that may bend at the corner reached
+  std::vector<double> d;
+};
+
+// Shortest-path distances in the coverage from corner `source` to every corner, into work.d.
+void distances_from(const geometry::CoverageDecomposition& dec, const geometry::CornerGraph& graph, double tol, int source,
+                    Work& work) {
+  std::vector<double>& bend = work.bend;
+  std::vector<double>& d = work.d;
+  bend.assign(graph.corner_count(), Landmarks::kUnreached);
+  d.assign(graph.corner_count(), Landmarks::kUnreached);
+  detail::RadixHeap& open = work.open;
+  open.restart();
   const geometry::Vec2& from = graph.corners[static_cast<std::size_t>(source)];
   d[static_cast<std::size_t>(source)] = 0.0;
   bend[static_cast<std::size_t>(source)] = 0.0;
   open.push(0.0, source);
-  std::vector<int> seen;
-  geometry::visible_from_corner(dec, graph, source, tol, scratch, seen);
-  for (int c : seen) {
+  work.seen.clear();
+  geometry::visible_from_corner(dec, graph, source, tol, work.scratch, work.seen);
+  for (int c : work.seen) {
     const geometry::Vec2 leg = graph.corners[static_cast<std::size_t>(c)] - from;
     const double len = leg.norm();
     d[static_cast<std::size_t>(c)] = std::min(d[static_cast<std::size_t>(c)], len);
@@ -65,6 +77,15 @@ int farthest(const std::vector<double>& nearest) {
 
 }  // namespace
 
+std::size_t automatic_landmark_count(const geometry::CornerGraph& graph, double budget) {
+  constexpr double kScansPerSweepStep = 3.5;
+  constexpr double kFewest = 4.0;
+  constexpr double kMost = 20.0;
+  const double edges = std::max(1.0, static_cast<double>(graph.edges.size()));
+  const double left = budget - kScansPerSweepStep * static_cast<double>(graph.sweep_steps);
+  return static_cast<std::size_t>(std::clamp(std::floor(left / edges), kFewest, kMost));
+}
+
 Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geometry::CornerGraph& graph, double tol,
                            std::size_t count) {
   Landmarks lm;
@@ -91,25 +112,29 @@ Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geo
       next = static_cast<int>(v);
     }
   }
-  geometry::VisibilityScratch scratch;
-  std::vector<double> bend;
-  std::vector<double> d;
+  Work work;
   std::vector<double> nearest(n, Landmarks::kUnreached);
-  std::vector<std::vector<double>> from;
-  while (from.size() < count && next >= 0 &&
+  // Row-major (a corner's distances together), filled a column per landmark.
+  geometry::reserve_in_huge_pages(lm.distances, n * count);
+  lm.distances.assign(n * count, Landmarks::kUnreached);
+  while (lm.corners.size() < count && next >= 0 &&
          std::find(lm.corners.begin(), lm.corners.end(), next) == lm.corners.end()) {
-    distances_from(dec, graph, tol, next, scratch, bend, d);
+    distances_from(dec, graph, tol, next, work);
+    const std::size_t k = lm.corners.size();
     lm.corners.push_back(next);
-    for (std::size_t v = 0; v < n; ++v) nearest[v] = std::min(nearest[v], d[v]);
-    from.push_back(std::move(d));
+    for (std::size_t v = 0; v < n; ++v) {
+      lm.distances[v * count + k] = work.d[v];
+      nearest[v] = std::min(nearest[v], work.d[v]);
+    }
     next = farthest(nearest);
     if (next >= 0 && nearest[static_cast<std::size_t>(next)] == 0.0) break;  // every reached corner is a landmark
   }
   const std::size_t k = lm.corners.size();
-  geometry::reserve_in_huge_pages(lm.distances, n * k);
-  lm.distances.resize(n * k);
-  for (std::size_t v = 0; v < n; ++v) {
-    for (std::size_t j = 0; j < k; ++j) lm.distances[v * k + j] = from[j][v];
+  if (k < count) {  // stopped early: close up the rows
+    for (std::size_t v = 0; v < n; ++v) {
+      for (std::size_t j = 0; j < k; ++j) lm.distances[v * k + j] = lm.distances[v * count + j];
+    }
+    lm.distances.resize(n * k);
   }
   return lm;
 }

@@ -16,6 +16,12 @@ namespace cellfly::core::global::detail {
 class RadixHeap {
  public:
   [[nodiscard]] bool empty() const { return size_ == 0; }
+  /// Makes an emptied heap ready for a new search from key 0, keeping its buckets' storage.
+  void restart() {
+    for (std::vector<Entry>& b : buckets_) b.clear();
+    size_ = 0;
+    last_ = 0;
+  }
   void push(double key, int item) {
     const std::uint64_t k = std::max(bits(key), last_);
     buckets_[bucket(k)].push_back({k, item});

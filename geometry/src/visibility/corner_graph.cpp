@@ -204,6 +204,7 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
     std::sort(end_pairs.begin(), end_pairs.end());
     end_pairs.erase(std::unique(end_pairs.begin(), end_pairs.end()), end_pairs.end());
   }
+  g.sweep_steps = scratch.steps;
   rows_of(g.corners, end_pairs, false, g.end_offsets, g.end_edges);
   rows_of(g.corners, pairs, true, g.offsets, g.edges);
   return g;

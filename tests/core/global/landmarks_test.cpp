@@ -74,5 +74,22 @@ TEST(LandmarksProperty, DistancesAreShortestPathsAndBoundsHold) {
       4401, 100);
 }
 
+// The budget left after the sweeps (3.5 edge scans per step), divided by the edges, within 4..20.
+TEST(Landmarks, AutomaticCountFillsTheBudgetLeftByTheSweeps) {
+  geometry::CornerGraph g;
+  g.edges.resize(3'000'000);
+  g.sweep_steps = 2'000'000;
+  EXPECT_EQ(automatic_landmark_count(g, 52e6), 15U);  // (52 - 7) / 3
+  g.sweep_steps = 2'100'000;
+  EXPECT_EQ(automatic_landmark_count(g, 52e6), 14U);  // 44.65 / 3, rounded down
+  g.sweep_steps = 20'000'000;
+  EXPECT_EQ(automatic_landmark_count(g, 52e6), 4U);  // nothing left: the fewest
+  g.edges.resize(1'000'000);
+  g.sweep_steps = 0;
+  EXPECT_EQ(automatic_landmark_count(g, 52e6), 20U);  // room for 52: the most
+  g.edges.clear();
+  EXPECT_EQ(automatic_landmark_count(g, 52e6), 20U);
+}
+
 }  // namespace
 }  // namespace cellfly::core::global

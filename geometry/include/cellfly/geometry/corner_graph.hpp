@@ -44,6 +44,7 @@ struct CornerGraph {
   /// them to *end* at the other (for exact distances to corners, not for search).
   std::vector<int> end_offsets;
   std::vector<CornerEdge> end_edges;
+  long sweep_steps = 0;  ///< cones the build's sweeps followed through a cell (a measure of its work)
 
   [[nodiscard]] std::size_t corner_count() const { return corners.size(); }
   [[nodiscard]] std::span<const CornerEdge> end_edges_of(int c) const {

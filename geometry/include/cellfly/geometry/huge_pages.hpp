@@ -10,6 +10,14 @@ namespace cellfly::geometry {
 /// touches hundreds of megabytes of fresh memory, and 4 KiB page faults were a fifth of its time.
 void advise_huge_pages(const void* p, std::size_t bytes);
 
+/// Restarts the running program once, with the same arguments, with glibc's malloc asked to
+/// back all its memory with transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1, which
+/// glibc reads only at start-up): building a network of 100,000 stations is then 10-20% faster.
+/// Does nothing when GLIBC_TUNABLES is already set (by the user, or by the restart), off
+/// Linux/glibc, or when the restart fails (the program then goes on as it is). Call it first in
+/// main, before any other thread or output.
+void restart_with_huge_page_malloc(char** argv);
+
 /// v.reserve(n), with the new buffer advised as above (before it is first touched).
 template <class T>
 void reserve_in_huge_pages(std::vector<T>& v, std::size_t n) {

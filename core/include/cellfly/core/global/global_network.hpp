@@ -39,7 +39,10 @@ struct GlobalOptions {
   Search search = Search::Automatic;
   /// Automatic: give up the corner graph once its sweeps follow more cones than this per corner.
   double max_sweep_steps_per_corner = 160.0;
-  std::size_t landmarks = 8;  ///< landmark bounds for the corner graph's search (0: straight line only)
+  /// Landmark bounds for the corner graph's search: this many (0: the straight line only), or
+  /// when unset as many as landmark_budget allows (automatic_landmark_count).
+  std::optional<std::size_t> landmarks;
+  double landmark_budget = 52e6;  ///< edge scans for the sweeps and the landmarks together
   /// No landmarks on graphs with fewer corners (their searches are short without them).
   std::size_t landmarks_from_corners = 4096;
 };

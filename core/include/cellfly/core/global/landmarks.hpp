@@ -38,6 +38,12 @@ struct Landmarks {
   }
 };
 
+/// How many landmarks a graph gets by default: as many as fit in what its build's sweeps leave
+/// of a preprocessing budget, counted in edge scans (a landmark's Dijkstra scans every edge
+/// once; a sweep step costs about 3.5 scans, measured), between 4 and 20. Where the sweeps were
+/// cheap the searches wind through sparse coverage and gain most from more landmarks.
+std::size_t automatic_landmark_count(const geometry::CornerGraph& graph, double budget);
+
 /// `count` landmarks chosen far apart (each the corner farthest from those before; the first, in
 /// the graph's largest connected part, the farthest in a straight line from another corner of
 /// it), with one visibility sweep and one Dijkstra over the graph each: the sweep gives the first
