@@ -67,7 +67,21 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     return use_landmarks ? std::max(straight, in.landmarks->bound(v, goal_landmarks.data())) : straight;
   };
   RadixHeap open;  // keys g + bound (consistent: they never fall along a path)
+  // A shortest path crosses no bridge twice, so it never enters a component off the bridge
+  // forest's path between the start's and the goal's; and where it bends at a corner it passes
+  // from one of the corner's two cells to the other (the uncovered wedge it wraps holds the
+  // radical axis beyond the corner), so both their components are on that path.
+  auto on_path = [&](int v) {
+    if (in.corner_components == nullptr) return true;
+    const std::array<int, 2>& comps = in.corner_components[static_cast<std::size_t>(v)];
+    return comps[0] < 0 || (in.allowed[static_cast<std::size_t>(comps[0])] == in.allowed_stamp &&
+                            in.allowed[static_cast<std::size_t>(comps[1])] == in.allowed_stamp);
+  };
   auto reach = [&](int v, double g, int parent) {
+    if (!on_path(v)) {
+      ++stats.nodes_off_path;
+      return;
+    }
     CornerWorkspace::Label& l = ws.labels[static_cast<std::size_t>(v)];
     if (l.stamp == ws.stamp && l.g <= g) return;
     l = {g, g + bound(v), parent, ws.stamp};

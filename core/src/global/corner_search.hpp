@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -21,6 +23,12 @@ struct CornerSearchInput {
   std::vector<std::pair<int, double>> start_corners;  ///< corners the start sees tautly, and how far
   std::vector<std::pair<int, double>> goal_corners;   ///< likewise for the goal
   std::vector<std::pair<int, double>> goal_seen;      ///< every corner the goal sees (for the landmarks' D(l, goal))
+  /// Optional: corner -> the components of its cells ({-1, -1}: always entered), and the
+  /// components a path may use (allowed[] equal to allowed_stamp: geometry::mark_paths); a
+  /// corner is entered only when both its components are allowed.
+  const std::array<int, 2>* corner_components = nullptr;
+  const std::uint32_t* allowed = nullptr;
+  std::uint32_t allowed_stamp = 0;
   double tol = 1e-9;  ///< length tolerance (repeated bends closer than this are merged)
 };
 

@@ -1,6 +1,7 @@
 #include "cellfly/core/global/global_network.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -63,6 +64,15 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
       const std::size_t count = options.landmarks ? *options.landmarks
                                                   : automatic_landmark_count(*corners_, options.landmark_budget);
       landmarks_ = choose_landmarks(dec_, *corners_, tol_, count);
+    }
+    bridges_ = geometry::bridge_tree(dec_);
+    corner_components_.resize(corners_->corner_count());
+    std::vector<int> cells;
+    for (std::size_t c = 0; c < corner_components_.size(); ++c) {
+      geometry::cells_at_corner(dec_, *corners_, static_cast<int>(c), tol_, cells);
+      corner_components_[c] = cells.size() == 2 ? std::array<int, 2>{bridges_.component[static_cast<std::size_t>(cells[0])],
+                                                                     bridges_.component[static_cast<std::size_t>(cells[1])]}
+                                                : std::array<int, 2>{-1, -1};
     }
     return;
   }
@@ -216,8 +226,19 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
       return finish(result);
     }
   }
-  // The components a shortest path may use: those on the bridge forest's path between the
-  // start's and the goal's.
+  in.component = bridges_.component.data();
+  std::tie(in.allowed, in.allowed_stamp) = mark_allowed(in.start_cells, in.goal_cells);
+  const detail::SearchPath path = detail::interval_search(in, st);
+  if (!path.found) {
+    // Start and goal share a component, so a path exists: losing it is a defect, not a status.
+    throw std::logic_error("global: the interval search missed a path between connected cells");
+  }
+  associate(path.bends, start_cells, result);
+  return finish(result);
+}
+
+std::pair<const std::uint32_t*, std::uint32_t> GlobalNetwork::mark_allowed(const std::vector<int>& from_cells,
+                                                                           const std::vector<int>& to_cells) const {
   thread_local std::vector<std::uint32_t> allowed;
   thread_local std::uint32_t stamp = 0;
   if (++stamp == 0) {
@@ -226,19 +247,10 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
   }
   std::vector<int> from;
   std::vector<int> to;
-  for (int c : in.start_cells) from.push_back(bridges_.component[static_cast<std::size_t>(c)]);
-  for (int c : in.goal_cells) to.push_back(bridges_.component[static_cast<std::size_t>(c)]);
+  for (int c : from_cells) from.push_back(bridges_.component[static_cast<std::size_t>(c)]);
+  for (int c : to_cells) to.push_back(bridges_.component[static_cast<std::size_t>(c)]);
   geometry::mark_paths(bridges_, from, to, allowed, stamp);
-  in.component = bridges_.component.data();
-  in.allowed = allowed.data();
-  in.allowed_stamp = stamp;
-  const detail::SearchPath path = detail::interval_search(in, st);
-  if (!path.found) {
-    // Start and goal share a component, so a path exists: losing it is a defect, not a status.
-    throw std::logic_error("global: the interval search missed a path between connected cells");
-  }
-  associate(path.bends, start_cells, result);
-  return finish(result);
+  return {allowed.data(), stamp};
 }
 
 detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goal, const std::vector<int>& start_cells,
@@ -262,6 +274,8 @@ detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goa
       if (corners_->taut(c, d)) out.emplace_back(c, d.norm());
     }
   };
+  in.corner_components = corner_components_.data();
+  std::tie(in.allowed, in.allowed_stamp) = mark_allowed(start_cells, goal_cells);
   taut_seen(start, start_cells, in.start_corners, nullptr);
   taut_seen(goal, goal_cells, in.goal_corners, &in.goal_seen);
   detail::SearchPath path = detail::corner_search(in, stats);
@@ -273,7 +287,8 @@ detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goa
 }
 
 std::size_t GlobalNetwork::memory_bytes() const {
-  return dec_.memory_bytes() + (corners_ ? corners_->memory_bytes() : 0) + landmarks_.memory_bytes() + nav_.memory_bytes() +
+  return dec_.memory_bytes() + (corners_ ? corners_->memory_bytes() : 0) + landmarks_.memory_bytes() +
+         corner_components_.capacity() * sizeof(std::array<int, 2>) + nav_.memory_bytes() +
          search_mesh_.memory_bytes() + bridges_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
          component_.capacity() * sizeof(int);
 }

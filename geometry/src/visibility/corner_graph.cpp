@@ -27,20 +27,6 @@ CornerWedge wedge_at(const Vec2& corner, const Vec2& centre_a, const Vec2& centr
   return {ra, rb};
 }
 
-// The cells whose closure holds corner c: the two of its portal, and across any portal of
-// theirs that passes through it (three circles through one point).
-void cells_at_corner(const CoverageDecomposition& dec, const Portal& own, const Vec2& c, double tol, std::vector<int>& cells) {
-  cells.assign({own.cell_a, own.cell_b});
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    for (int pi : dec.portals_of(cells[k])) {
-      const Portal& p = dec.portals[static_cast<std::size_t>(pi)];
-      if (point_segment_distance(c, p.end0, p.end1) > tol) continue;
-      const int other = p.other(cells[k]);
-      if (std::find(cells.begin(), cells.end(), other) == cells.end()) cells.push_back(other);
-    }
-  }
-}
-
 // Compressed rows of directed segments from (from, to) pairs, each also the other way when
 // `both_ways`, in the order of the pairs.
 void rows_of(const std::vector<Vec2>& corners, const std::vector<std::pair<int, int>>& pairs, bool both_ways,
@@ -131,11 +117,24 @@ void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const in
   }
 }
 
+void cells_at_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol, std::vector<int>& cells) {
+  const Portal& own = dec.portals[static_cast<std::size_t>(graph.portal_of[static_cast<std::size_t>(c)])];
+  const Vec2& at = graph.corners[static_cast<std::size_t>(c)];
+  cells.assign({own.cell_a, own.cell_b});
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    for (int pi : dec.portals_of(cells[k])) {
+      const Portal& p = dec.portals[static_cast<std::size_t>(pi)];
+      if (point_segment_distance(at, p.end0, p.end1) > tol) continue;
+      const int other = p.other(cells[k]);
+      if (std::find(cells.begin(), cells.end(), other) == cells.end()) cells.push_back(other);
+    }
+  }
+}
+
 void visible_from_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,
                          VisibilityScratch& scratch, std::vector<int>& out) {
-  const auto portal = static_cast<std::size_t>(graph.portal_of[static_cast<std::size_t>(c)]);
   const Vec2& p = graph.corners[static_cast<std::size_t>(c)];
-  cells_at_corner(dec, dec.portals[portal], p, tol, scratch.cells);
+  cells_at_corner(dec, graph, c, tol, scratch.cells);
   const std::size_t first = out.size();
   visible_corners(graph, p, scratch.cells, tol, scratch, out);
   out.erase(std::remove(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), c), out.end());
@@ -176,7 +175,7 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
   std::vector<int> seen;
   for (std::size_t v = 0; v < n; ++v) {
     const Vec2& p = g.corners[v];
-    cells_at_corner(dec, dec.portals[static_cast<std::size_t>(g.portal_of[v])], p, tol, scratch.cells);
+    cells_at_corner(dec, g, static_cast<int>(v), tol, scratch.cells);
     seen.clear();
     visible_corners(g, p, scratch.cells, tol, scratch, seen, !options.full_sweeps);
     const double budget = options.max_steps_per_corner * static_cast<double>(v + 1) + allowance;

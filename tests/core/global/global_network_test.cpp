@@ -151,6 +151,39 @@ TEST(GlobalNetwork, StartEqualsGoal) {
   EXPECT_TRUE(r.handovers.empty());
 }
 
+// A U of unit disks 1.6 apart (arms at x = 0 and x = 4.8, bottom at y = -4.8) with a spur of
+// two disks from the left arm towards the right one, joined to the arm by a single lens (a
+// bridge of the cell graph) and ending 0.2 short of it. From the top of the left arm to the top
+// of the right one the path runs round the U; the spur points at the goal, so a search by
+// distance would try it, but it lies off the bridge forest's path and is not entered. The
+// optimum is the U's own: the same length as without the spur.
+TEST(GlobalNetwork, DeadEndSpurIsNotEntered) {
+  std::vector<Disk> u;
+  for (double y : {0.0, -1.6, -3.2, -4.8}) u.push_back({{0.0, y}, 1.0});
+  for (double x : {1.6, 3.2}) u.push_back({{x, -4.8}, 1.0});
+  for (double y : {-4.8, -3.2, -1.6, 0.0}) u.push_back({{4.8, y}, 1.0});
+  std::vector<Disk> spurred = u;
+  spurred.push_back({{1.3, -1.6}, 1.0});
+  spurred.push_back({{2.6, -1.6}, 1.0});
+  const Vec2 s(0.0, 0.5);
+  const Vec2 t(4.8, 0.5);
+  const PlanResult with_spur = solve(spurred, s, t);
+  const PlanResult without = solve(u, s, t);
+  ASSERT_TRUE(with_spur.feasible());
+  ASSERT_TRUE(without.feasible());
+  EXPECT_NEAR(with_spur.length, without.length, 1e-12 * without.length);
+  // Round the hole, whose lowest point is the bottom lens's corner (2.4, -4.2).
+  EXPECT_GT(with_spur.length, 2.0 * std::hypot(2.4, 4.7));
+  GlobalOptions corners;
+  corners.search = GlobalOptions::Search::Corners;
+  QueryStats stats;
+  EXPECT_NEAR(GlobalNetwork(spurred, {}, corners).query(s, t, &stats).length, without.length, 1e-12 * without.length);
+  EXPECT_GT(stats.nodes_off_path, 0);
+  QueryStats plain;
+  (void)GlobalNetwork(u, {}, corners).query(s, t, &plain);
+  EXPECT_EQ(plain.nodes_off_path, 0);  // no bridge off the path
+}
+
 TEST(GlobalNetwork, SingleDisk) {
   const PlanResult r = solve({{{0.0, 0.0}, 1.0}}, {-0.5, 0.0}, {0.0, 0.5});
   ASSERT_TRUE(r.feasible());

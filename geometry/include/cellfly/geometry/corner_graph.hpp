@@ -98,6 +98,10 @@ void visible_corners(const CornerGraph& graph, const Vec2& p,
                      std::span<const int> cells, double tol, VisibilityScratch& scratch, std::vector<int>& out,
                      bool upper_half = false);
 
+/// The cells whose closure holds corner c (into `cells`): the two of its portal, and across any
+/// portal of theirs that passes through it (three circles through one point).
+void cells_at_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol, std::vector<int>& cells);
+
 /// Appends to `out` every corner that corner c sees (c itself excluded): visible_corners from
 /// every cell whose closure holds c.
 void visible_from_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "cellfly/core/global/box_grid.hpp"
@@ -27,6 +30,7 @@ struct QueryStats {
   long nodes_expanded = 0;   ///< nodes whose successors were computed
   long nodes_pushed = 0;     ///< nodes put on the open list
   long nodes_pruned = 0;     ///< dropped as dominated (root reached more cheaply, or seen)
+  long nodes_off_path = 0;   ///< not entered: in components off the bridge forest's path
 };
 
 /// Which search a network's queries use (docs/global.md).
@@ -42,7 +46,7 @@ struct GlobalOptions {
   /// Landmark bounds for the corner graph's search: this many (0: the straight line only), or
   /// when unset as many as landmark_budget allows (automatic_landmark_count).
   std::optional<std::size_t> landmarks;
-  double landmark_budget = 52e6;  ///< edge scans for the sweeps and the landmarks together
+  double landmark_budget = 44e6;  ///< edge scans for the sweeps and the landmarks together
   /// No landmarks on graphs with fewer corners (their searches are short without them).
   std::size_t landmarks_from_corners = 4096;
 };
@@ -101,7 +105,10 @@ class GlobalNetwork {
   Landmarks landmarks_;
   geometry::NavigationMesh nav_;
   geometry::MergedMesh search_mesh_;
-  geometry::BridgeTree bridges_;  // of the search mesh's cells
+  geometry::BridgeTree bridges_;  // of the search's cells: the search mesh's, or the power cells with the corner graph
+  // With the corner graph: the components of each corner's two cells, {-1, -1} where more than
+  // two cells meet at it (three circles through one point; such a corner is always entered).
+  std::vector<std::array<int, 2>> corner_components_;
   BoxGrid power_grid_;
   BoxGrid mesh_grid_;
   std::vector<int> component_;
@@ -112,6 +119,10 @@ class GlobalNetwork {
   // The search mesh's cells holding p (merged from the navigation mesh's).
   [[nodiscard]] std::vector<int> search_cells_at(const Vec2& p) const;
   void associate(const std::vector<Vec2>& bends, const std::vector<int>& start_cells, PlanResult& result) const;
+  // Marks the components a shortest path between cells `from` and cells `to` may use (those on
+  // the bridge forest's path between theirs); returns the marks and their stamp (per thread).
+  [[nodiscard]] std::pair<const std::uint32_t*, std::uint32_t> mark_allowed(const std::vector<int>& from,
+                                                                          const std::vector<int>& to) const;
   // The shortest path by the corner graph (start and goal do not see each other).
   [[nodiscard]] detail::SearchPath corner_path(const Vec2& start, const Vec2& goal, const std::vector<int>& start_cells,
                                                const std::vector<int>& goal_cells, QueryStats& stats) const;
