@@ -1,10 +1,10 @@
 #include "cellfly/core/global/global_network.hpp"
 
 #include <algorithm>
-#include <tuple>
 #include <chrono>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 #include "cellfly/core/path_result.hpp"
 #include "cellfly/geometry/disjoint_sets.hpp"

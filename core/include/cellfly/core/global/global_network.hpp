@@ -65,7 +65,7 @@ struct GlobalOptions {
 /// or, where the coverage is sparse enough (GlobalOptions), instead of the meshes:
 ///  - the corner graph (geometry::build_corner_graph): the taut segments between corners of the
 ///    boundary that stay in the coverage, found by visibility sweeps through the power cells,
-///    with landmark distances over it (choose_landmarks).
+///    with landmark distances over it (choose_landmarks) and the power cells' bridge forest.
 /// With the meshes, a query is an any-angle interval search over the navigation mesh's portals,
 /// from the start and from the goal at once: search nodes are a root (start, goal or corner) and
 /// an interval of a portal it sees; successors are projected through the convex next cell and
