@@ -103,14 +103,7 @@ std::vector<int> GlobalNetwork::cells_at(const Vec2& p) const {
   if (best < 0) return cells;
   // The least-power cell, and every cell reached through a portal that p lies on.
   cells.push_back(best);
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    for (int pi : dec_.portals_of(cells[k])) {
-      const geometry::Portal& portal = dec_.portals[static_cast<std::size_t>(pi)];
-      if (geometry::point_segment_distance(p, portal.end0, portal.end1) > tol_) continue;
-      const int other = portal.other(cells[k]);
-      if (std::find(cells.begin(), cells.end(), other) == cells.end()) cells.push_back(other);
-    }
-  }
+  geometry::add_cells_through(dec_, p, tol_, cells);
   return cells;
 }
 

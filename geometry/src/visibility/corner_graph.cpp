@@ -119,16 +119,8 @@ void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const in
 
 void cells_at_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol, std::vector<int>& cells) {
   const Portal& own = dec.portals[static_cast<std::size_t>(graph.portal_of[static_cast<std::size_t>(c)])];
-  const Vec2& at = graph.corners[static_cast<std::size_t>(c)];
   cells.assign({own.cell_a, own.cell_b});
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    for (int pi : dec.portals_of(cells[k])) {
-      const Portal& p = dec.portals[static_cast<std::size_t>(pi)];
-      if (point_segment_distance(at, p.end0, p.end1) > tol) continue;
-      const int other = p.other(cells[k]);
-      if (std::find(cells.begin(), cells.end(), other) == cells.end()) cells.push_back(other);
-    }
-  }
+  add_cells_through(dec, graph.corners[static_cast<std::size_t>(c)], tol, cells);
 }
 
 void visible_from_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,

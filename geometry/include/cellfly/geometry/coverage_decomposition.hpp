@@ -38,6 +38,11 @@ struct CoverageDecomposition : ConvexMesh {
   [[nodiscard]] std::size_t memory_bytes() const;
 };
 
+/// Adds to `cells` (cells whose closure holds p) every cell reached from them through a portal
+/// that p lies on (within tol), so that it holds every cell whose closure holds p: a point on a
+/// portal is in both its cells, a corner where three circles meet in three or more.
+void add_cells_through(const CoverageDecomposition& dec, const Vec2& p, double tol, std::vector<int>& cells);
+
 /// Builds the decomposition with an exact-predicate regular triangulation. Handles any number
 /// of disks (0, 1, 2, collinear centres, duplicates, nested and tangent disks); throws
 /// std::invalid_argument for a non-finite centre or a negative or non-finite radius.
