@@ -67,12 +67,12 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
     }
     bridges_ = geometry::bridge_tree(dec_);
     corner_components_.resize(corners_->corner_count());
-    std::vector<int> cells;
     for (std::size_t c = 0; c < corner_components_.size(); ++c) {
-      geometry::cells_at_corner(dec_, *corners_, static_cast<int>(c), tol_, cells);
-      corner_components_[c] = cells.size() == 2 ? std::array<int, 2>{bridges_.component[static_cast<std::size_t>(cells[0])],
-                                                                     bridges_.component[static_cast<std::size_t>(cells[1])]}
-                                                : std::array<int, 2>{-1, -1};
+      const geometry::Portal& own = dec_.portals[static_cast<std::size_t>(corners_->portal_of[c])];
+      corner_components_[c] = corners_->more_cells[c] != 0
+                                  ? std::array<int, 2>{-1, -1}
+                                  : std::array<int, 2>{bridges_.component[static_cast<std::size_t>(own.cell_a)],
+                                                       bridges_.component[static_cast<std::size_t>(own.cell_b)]};
     }
     return;
   }

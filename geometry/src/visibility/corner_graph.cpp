@@ -154,6 +154,7 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
   }
   g.sides = cell_sides(dec, corner_of_end);
   const std::size_t n = g.corners.size();
+  g.more_cells.assign(n, 0);
   // The budget is checked as the sweeps go (with a start-up allowance), so that open coverage
   // is given up after a few of its corners.
   const double allowance = options.max_steps_per_corner * 1000.0;
@@ -168,6 +169,7 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
   for (std::size_t v = 0; v < n; ++v) {
     const Vec2& p = g.corners[v];
     cells_at_corner(dec, g, static_cast<int>(v), tol, scratch.cells);
+    g.more_cells[v] = scratch.cells.size() > 2 ? 1 : 0;
     seen.clear();
     visible_corners(g, p, scratch.cells, tol, scratch, seen, !options.full_sweeps);
     const double budget = options.max_steps_per_corner * static_cast<double>(v + 1) + allowance;

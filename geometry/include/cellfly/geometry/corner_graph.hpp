@@ -37,6 +37,8 @@ struct CornerGraph {
   std::vector<Vec2> corners;
   std::vector<CornerWedge> wedges;
   std::vector<int> portal_of;  ///< corner -> the decomposition portal it ends
+  /// 1 where more cells than its portal's two meet at the corner (three circles through one point)
+  std::vector<char> more_cells;
   CellSides sides;             ///< the decomposition's cells' sides, with corner ids, for the sweeps
   std::vector<int> offsets;        ///< edges of corner c: edges[offsets[c] .. offsets[c + 1])
   std::vector<CornerEdge> edges;   ///< both directions of every segment
@@ -68,7 +70,8 @@ struct CornerGraph {
   }
   [[nodiscard]] std::size_t memory_bytes() const {
     return corners.capacity() * sizeof(Vec2) + wedges.capacity() * sizeof(CornerWedge) +
-           (portal_of.capacity() + offsets.capacity() + end_offsets.capacity()) * sizeof(int) + sides.memory_bytes() +
+           (portal_of.capacity() + offsets.capacity() + end_offsets.capacity()) * sizeof(int) + more_cells.capacity() +
+           sides.memory_bytes() +
            (edges.capacity() + end_edges.capacity()) * sizeof(CornerEdge);
   }
 };
