@@ -14,6 +14,8 @@ option(CELLFLY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(CELLFLY_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see scripts/fuzz)" OFF)
 option(CELLFLY_BUILD_EXAMPLES "Build the example programs of examples/programs" ${CELLFLY_IS_TOP_LEVEL})
 option(CELLFLY_WERROR "Treat warnings as errors on cellfly's own targets" OFF)
+set(CELLFLY_PROGRAM_FLAGS "" CACHE STRING
+    "Extra compile flags for the test, example and command-line programs, not the libraries")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -6,4 +6,4 @@ target_link_libraries(cellfly PRIVATE cellfly::verify cellfly::core CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(cellfly PRIVATE CELLFLY_VERSION="${PROJECT_VERSION}"
                            CELLFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-cellfly_warnings(cellfly)
+cellfly_program(cellfly)

@@ -18,6 +18,18 @@ function(cellfly_warnings target)
   endif()
 endfunction()
 
+# cellfly_program(TARGET): warnings and sanitizers as for a library, plus CELLFLY_PROGRAM_FLAGS.
+# The sanitizer build of scripts/test compiles the programs (tests, examples, the cellfly driver)
+# at -O0: they are thin over the libraries, which keep -O1, and at -O1 with ASan and UBSan their
+# template-heavy test and JSON code took two thirds of the whole run's compile time.
+function(cellfly_program target)
+  cellfly_warnings(${target})
+  if(CELLFLY_PROGRAM_FLAGS)
+    separate_arguments(flags UNIX_COMMAND "${CELLFLY_PROGRAM_FLAGS}")
+    target_compile_options(${target} PRIVATE ${flags})
+  endif()
+endfunction()
+
 function(cellfly_library name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
   add_library(cellfly_${name} STATIC ${sources})

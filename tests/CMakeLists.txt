@@ -15,7 +15,7 @@ function(cellfly_test_suite dir)
   target_compile_definitions(test_${dir} PRIVATE
     CELLFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CELLFLY_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  cellfly_warnings(test_${dir})
+  cellfly_program(test_${dir})
   gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

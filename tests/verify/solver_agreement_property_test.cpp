@@ -34,8 +34,12 @@ std::string describe(const std::vector<int>& sequence, std::uint64_t seed, std::
 // On seeded random instances and random feasible sequences of their association graph:
 // Ipopt and NLopt (SLSQP) agree on the optimum of P3(B) to 1e-7 relative; the dual bound at
 // Ipopt's answer is <= Ipopt's length <= the alternating iteration's length; every exact
-// certificate passes on Ipopt's path.
-TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) {
+// certificate passes on Ipopt's path. Four shards of 75 cases (seeds of their own), so that
+// ctest runs them side by side: under the sanitizers one shard takes about half a minute.
+class SolverAgreementProperty : public ::testing::TestWithParam<int> {};
+
+TEST_P(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) {
+  constexpr int kCases = 75;
   int checked = 0;
   int single_arc_touches = 0;  // paths whose only Proposition 1 failures are merged runs
   double worst_difference = 0.0;
@@ -112,8 +116,8 @@ TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) 
         single_arc_touches += touch ? 1 : 0;
         ++checked;
       },
-      20261213, 300);
-  EXPECT_GE(checked, 250);
+      20261213 + static_cast<std::uint64_t>(GetParam()), kCases);
+  EXPECT_GE(checked, kCases * 5 / 6);
   // Most sequences have no vanished leg: the exception must stay one.
   EXPECT_LT(single_arc_touches, checked / 2);
   ::testing::Test::RecordProperty("paths_with_single_arc_touch", single_arc_touches);
@@ -122,6 +126,8 @@ TEST(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) 
   worst << worst_difference;
   ::testing::Test::RecordProperty("max_ipopt_nlopt_relative_difference", worst.str());
 }
+
+INSTANTIATE_TEST_SUITE_P(Shards, SolverAgreementProperty, ::testing::Range(0, 4));
 
 }  // namespace
 }  // namespace cellfly::verify
