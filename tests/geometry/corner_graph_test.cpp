@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -180,6 +181,72 @@ TEST(CornerGraphProperty, HalfPlaneSweepsFindWhatFullSweepsFind) {
         }
       },
       4302, 300);
+}
+
+// Angle of direction d from the x axis, in [0, 2 pi).
+double angle_of(const Vec2& d) {
+  const double a = std::atan2(d.y(), d.x());
+  return a < 0.0 ? a + 2.0 * std::numbers::pi : a;
+}
+
+// Whether the turn back -> v -> onward (directions from v) wraps v's wedge: both wedge rays in
+// the cone of less than pi between the two legs, loosened (slack > 0) or tightened (slack < 0)
+// by `slack` radians; a straight pass (legs pi apart, within the slack) always does.
+bool wraps_wedge(const CornerWedge& w, const Vec2& back, const Vec2& onward, double slack) {
+  const double turn = std::atan2(cross(back, onward), back.dot(onward));  // from back to onward
+  if (std::abs(turn) >= std::numbers::pi - slack) return true;
+  for (const Vec2& ray : {w.ray_a, w.ray_b}) {
+    const double at = std::atan2(cross(back, ray), back.dot(ray));
+    const bool inside = turn > 0.0 ? at >= -slack && at <= turn + slack : at <= slack && at >= turn - slack;
+    if (!inside) return false;
+  }
+  return true;
+}
+
+// Each corner's edges are sorted by angle, which gives their directions; a path arriving along
+// any edge may go on by exactly the edges whose turn wraps the wedge (a brute force over the
+// wedge's rays), up to the margin.
+TEST(CornerGraphProperty, OnwardEdgesAreTheTurnsThatWrapTheWedge) {
+  int turns = 0;
+  int kept = 0;
+  cellfly::testing::check_seeded(
+      [&] {
+        const std::vector<Disk> disks = random_disks();
+        const CornerGraph g = build(disks);
+        for (std::size_t v = 0; v < g.corner_count(); ++v) {
+          const auto edges = g.edges_of(static_cast<int>(v));
+          for (std::size_t i = 0; i < edges.size(); ++i) {
+            RC_ASSERT(edges[i].angle >= 0.0F);
+            RC_ASSERT(edges[i].angle < static_cast<float>(2.0 * std::numbers::pi));
+            if (i > 0) RC_ASSERT(edges[i - 1].angle <= edges[i].angle);
+            const Vec2 d = g.corners[static_cast<std::size_t>(edges[i].to)] - g.corners[v];
+            const double off = std::remainder(g.direction_angle(static_cast<int>(v), edges[i]) - angle_of(d),
+                                              2.0 * std::numbers::pi);
+            RC_ASSERT(std::abs(off) < 1e-5);
+          }
+        }
+        for (std::size_t u = 0; u < g.corner_count(); ++u) {
+          for (const CornerEdge& in : g.edges_of(static_cast<int>(u))) {
+            const auto v = static_cast<std::size_t>(in.to);
+            if (g.wedges[v].ray_a.squaredNorm() == 0.0) continue;
+            const Vec2 back = g.corners[u] - g.corners[v];
+            const auto onward = g.onward_edges(in.to, g.direction_angle(static_cast<int>(u), in));
+            for (const CornerEdge& out : g.edges_of(in.to)) {
+              const Vec2 d = g.corners[static_cast<std::size_t>(out.to)] - g.corners[v];
+              const bool listed = std::any_of(onward.begin(), onward.end(), [&](const CornerEdge& e) { return e.to == out.to; });
+              RC_LOG() << "corner " << v << " from " << u << " to " << out.to << " listed " << listed << "\n";
+              if (wraps_wedge(g.wedges[v], back, d, -1e-3)) RC_ASSERT(listed);
+              if (listed) RC_ASSERT(wraps_wedge(g.wedges[v], back, d, 1e-3));
+              ++turns;
+              kept += listed ? 1 : 0;
+            }
+          }
+        }
+      },
+      4303, 300);
+  // Both kinds occur: the test would pass vacuously if onward_edges kept all or none.
+  EXPECT_GT(kept, turns / 10);
+  EXPECT_LT(kept, turns - turns / 10);
 }
 
 }  // namespace

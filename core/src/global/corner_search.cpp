@@ -4,6 +4,7 @@
 #include "radix_heap.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -19,6 +20,7 @@ struct CornerWorkspace {
     double key;  // g + the bound, as last pushed
     int parent;  // previous corner, -1 for the start
     std::uint32_t stamp;
+    float arrival;  // the direction of the last leg, from the x axis
   };
   std::vector<Label> labels;
   std::vector<double> to_goal;  // |corner goal| for the goal's corners (valid where goal_stamp matches)
@@ -27,7 +29,7 @@ struct CornerWorkspace {
 
   void begin(std::size_t corners) {
     if (labels.size() < corners) {
-      labels.assign(corners, Label{0.0, 0.0, -1, 0});
+      labels.assign(corners, Label{0.0, 0.0, -1, 0, 0.0F});
       to_goal.assign(corners, 0.0);
       goal_stamp.assign(corners, 0);
       stamp = 0;
@@ -77,18 +79,21 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     return comps[0] < 0 || (in.allowed[static_cast<std::size_t>(comps[0])] == in.allowed_stamp &&
                             in.allowed[static_cast<std::size_t>(comps[1])] == in.allowed_stamp);
   };
-  auto reach = [&](int v, double g, int parent) {
+  auto reach = [&](int v, double g, int parent, float arrival) {
     if (!on_path(v)) {
       ++stats.nodes_off_path;
       return;
     }
     CornerWorkspace::Label& l = ws.labels[static_cast<std::size_t>(v)];
     if (l.stamp == ws.stamp && l.g <= g) return;
-    l = {g, g + bound(v), parent, ws.stamp};
+    l = {g, g + bound(v), parent, ws.stamp, arrival};
     open.push(l.key, v);
     ++stats.nodes_generated;
   };
-  for (const auto& [c, d] : in.start_corners) reach(c, d, -1);
+  for (const auto& [c, d] : in.start_corners) {
+    const Vec2 leg = graph.corners[static_cast<std::size_t>(c)] - in.start;
+    reach(c, d, -1, static_cast<float>(std::atan2(leg.y(), leg.x())));
+  }
   double best = std::numeric_limits<double>::infinity();
   int last = -1;
   while (!open.empty()) {
@@ -106,7 +111,11 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
         last = v;
       }
     }
-    for (const geometry::CornerEdge& e : graph.edges_of(v)) reach(e.to, l.g + e.length, v);
+    // Only the taut turns (the label is v's shortest path so far: a shortest path that went on
+    // from v otherwise could be cut short, so it would not go through v).
+    for (const geometry::CornerEdge& e : graph.onward_edges(v, l.arrival)) {
+      reach(e.to, l.g + e.length, v, graph.direction_angle(v, e));
+    }
   }
   SearchPath out;
   if (last < 0) return out;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <utility>
 
 #include "cellfly/geometry/cell_sides.hpp"
@@ -27,10 +29,33 @@ CornerWedge wedge_at(const Vec2& corner, const Vec2& centre_a, const Vec2& centr
   return {ra, rb};
 }
 
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// The angle counterclockwise from the wedge ray where a corner's covered directions begin (that
+// ray's angle, or NaN where the wedge is not known).
+float free_angle_of(const CornerWedge& w) {
+  if (w.ray_a.squaredNorm() == 0.0) return std::numeric_limits<float>::quiet_NaN();
+  // The wedge is the cone of less than pi between the rays; the covered directions go on
+  // counterclockwise from whichever ray ends it.
+  const Vec2& from = cross(w.ray_a, w.ray_b) > 0.0 ? w.ray_b : w.ray_a;
+  return static_cast<float>(std::atan2(from.y(), from.x()));
+}
+
+// The angle `direction` (from the x axis) counterclockwise from `base` (NaN: from the x axis),
+// in [0, 2 pi); within twice the turn margin below 2 pi it is taken as 0 (a direction along the
+// ray itself).
+float angle_from(double direction, float base) {
+  double a = direction - (std::isnan(base) ? 0.0 : static_cast<double>(base));
+  a -= kTwoPi * std::floor(a / kTwoPi);
+  if (!std::isnan(base) && a > kTwoPi - 2.0 * CornerGraph::kTurnMargin) a = 0.0;
+  return static_cast<float>(a);
+}
+
 // Compressed rows of directed segments from (from, to) pairs, each also the other way when
-// `both_ways`, in the order of the pairs.
-void rows_of(const std::vector<Vec2>& corners, const std::vector<std::pair<int, int>>& pairs, bool both_ways,
+// `both_ways`, each row sorted by angle.
+void rows_of(const CornerGraph& g, const std::vector<std::pair<int, int>>& pairs, bool both_ways,
              std::vector<int>& offsets, std::vector<CornerEdge>& edges) {
+  const std::vector<Vec2>& corners = g.corners;
   const std::size_t n = corners.size();
   offsets.assign(n + 1, 0);
   for (const auto& [a, b] : pairs) {
@@ -42,13 +67,43 @@ void rows_of(const std::vector<Vec2>& corners, const std::vector<std::pair<int, 
   edges.resize(static_cast<std::size_t>(offsets[n]));
   std::vector<int> fill(offsets.begin(), offsets.end() - 1);
   for (const auto& [a, b] : pairs) {
-    const double len = (corners[static_cast<std::size_t>(a)] - corners[static_cast<std::size_t>(b)]).norm();
-    edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = {b, len};
-    if (both_ways) edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = {a, len};
+    const Vec2 d = corners[static_cast<std::size_t>(b)] - corners[static_cast<std::size_t>(a)];
+    const double len = d.norm();
+    const double direction = std::atan2(d.y(), d.x());
+    edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] =
+        {b, angle_from(direction, g.free_angle[static_cast<std::size_t>(a)]), len};
+    if (both_ways) {
+      edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] =
+          {a, angle_from(direction + std::numbers::pi, g.free_angle[static_cast<std::size_t>(b)]), len};
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    std::sort(edges.begin() + offsets[v], edges.begin() + offsets[v + 1],
+              [](const CornerEdge& x, const CornerEdge& y) { return x.angle < y.angle || (x.angle == y.angle && x.to < y.to); });
   }
 }
 
 }  // namespace
+
+std::span<const CornerEdge> CornerGraph::onward_edges(int c, float arrival) const {
+  const std::span<const CornerEdge> all = edges_of(c);
+  const float base = free_angle[static_cast<std::size_t>(c)];
+  if (std::isnan(base)) return all;
+  constexpr auto kTwoPiF = static_cast<float>(kTwoPi);
+  float a = arrival - base;
+  a -= kTwoPiF * std::floor(a / kTwoPiF);
+  if (a > kTwoPiF - kTurnMargin) a -= kTwoPiF;
+  // The covered directions run from 0 to the far ray. Arriving at angle a < pi, the wedge is on
+  // the right: the path may turn right down to the ray at 0; else it is on the left, and the
+  // path may turn left up to the far ray.
+  std::size_t i = 0;
+  if (a < static_cast<float>(std::numbers::pi)) {
+    while (i < all.size() && all[i].angle <= a + kTurnMargin) ++i;
+    return all.first(i);
+  }
+  while (i < all.size() && all[all.size() - 1 - i].angle >= a - kTurnMargin) ++i;
+  return all.last(i);
+}
 
 void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const int> cells, double tol,
                      VisibilityScratch& scratch, std::vector<int>& out, bool upper_half) {
@@ -198,8 +253,10 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
     end_pairs.erase(std::unique(end_pairs.begin(), end_pairs.end()), end_pairs.end());
   }
   g.sweep_steps = scratch.steps;
-  rows_of(g.corners, end_pairs, false, g.end_offsets, g.end_edges);
-  rows_of(g.corners, pairs, true, g.offsets, g.edges);
+  g.free_angle.resize(n);
+  std::transform(g.wedges.begin(), g.wedges.end(), g.free_angle.begin(), free_angle_of);
+  rows_of(g, end_pairs, false, g.end_offsets, g.end_edges);
+  rows_of(g, pairs, true, g.offsets, g.edges);
   return g;
 }
 

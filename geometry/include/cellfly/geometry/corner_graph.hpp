@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -23,6 +24,9 @@ struct CornerWedge {
 
 struct CornerEdge {
   int to = -1;
+  /// The segment's direction, counterclockwise from its corner's CornerGraph::free_angle, in
+  /// [0, 2 pi) (from the x axis where the corner's wedge is not known).
+  float angle = 0.0F;
   double length = 0.0;
 };
 
@@ -36,6 +40,10 @@ struct CornerEdge {
 struct CornerGraph {
   std::vector<Vec2> corners;
   std::vector<CornerWedge> wedges;
+  /// Per corner, the direction (angle from the x axis) of the wedge ray from which the covered
+  /// directions begin, counterclockwise, and run to the other ray; NaN where the wedge is not
+  /// known. Each corner's search edges are sorted by their angle from it.
+  std::vector<float> free_angle;
   std::vector<int> portal_of;  ///< corner -> the decomposition portal it ends
   /// 1 where more cells than its portal's two meet at the corner (three circles through one point)
   std::vector<char> more_cells;
@@ -59,6 +67,18 @@ struct CornerGraph {
     const auto e = static_cast<std::size_t>(offsets[static_cast<std::size_t>(c) + 1]);
     return {edges.data() + b, e - b};
   }
+  /// The edges of corner c along which a shortest path that arrives at c in direction
+  /// `arrival` (an angle from the x axis) may go on: those that turn round c's wedge, which then
+  /// lies between the two legs (between the straight continuation and the nearer wedge ray, by
+  /// a margin of kTurnMargin radians for rounding). A turn the other way, or past the ray, can
+  /// be cut short. Every edge where the wedge is not known.
+  [[nodiscard]] std::span<const CornerEdge> onward_edges(int c, float arrival) const;
+  /// The angle from the x axis of edge e of corner c (an arrival direction at e.to).
+  [[nodiscard]] float direction_angle(int c, const CornerEdge& e) const {
+    const float base = free_angle[static_cast<std::size_t>(c)];
+    return std::isnan(base) ? e.angle : e.angle + base;
+  }
+  static constexpr float kTurnMargin = 1e-4F;
   /// Whether a segment along direction d may be a leg of a shortest path that bends at corner
   /// c: false when c's wedge lies on both sides of the segment's line (by a margin for rounding).
   [[nodiscard]] bool taut(int c, const Vec2& d) const {
@@ -69,7 +89,7 @@ struct CornerGraph {
     return !((sa > margin && sb < -margin) || (sa < -margin && sb > margin));
   }
   [[nodiscard]] std::size_t memory_bytes() const {
-    return corners.capacity() * sizeof(Vec2) + wedges.capacity() * sizeof(CornerWedge) +
+    return corners.capacity() * sizeof(Vec2) + wedges.capacity() * sizeof(CornerWedge) + free_angle.capacity() * sizeof(float) +
            (portal_of.capacity() + offsets.capacity() + end_offsets.capacity()) * sizeof(int) + more_cells.capacity() +
            sides.memory_bytes() +
            (edges.capacity() + end_edges.capacity()) * sizeof(CornerEdge);
