@@ -19,6 +19,7 @@ struct Work {
   std::vector<int> seen;
   std::vector<double> bend;  // paths that may bend at the corner reached
   std::vector<double> d;
+  std::vector<float> arrival;  // the direction of the last leg of bend[v]'s path, from the x axis
 };
 
 // Shortest-path distances in the coverage from corner `source` to every corner, into work.d.
@@ -28,6 +29,7 @@ void distances_from(const geometry::CoverageDecomposition& dec, const geometry::
   std::vector<double>& d = work.d;
   bend.assign(graph.corner_count(), Landmarks::kUnreached);
   d.assign(graph.corner_count(), Landmarks::kUnreached);
+  work.arrival.resize(graph.corner_count());
   detail::RadixHeap& open = work.open;
   open.restart();
   const geometry::Vec2& from = graph.corners[static_cast<std::size_t>(source)];
@@ -42,16 +44,23 @@ void distances_from(const geometry::CoverageDecomposition& dec, const geometry::
     d[static_cast<std::size_t>(c)] = std::min(d[static_cast<std::size_t>(c)], len);
     if (graph.taut(c, leg) && len < bend[static_cast<std::size_t>(c)]) {
       bend[static_cast<std::size_t>(c)] = len;
+      work.arrival[static_cast<std::size_t>(c)] = static_cast<float>(std::atan2(leg.y(), leg.x()));
       open.push(len, c);
     }
   }
+  // A shortest path bends at each corner round its wedge, and every shortest path into a corner
+  // allows the turn the shortest paths through it take (one that did not could be cut short,
+  // and they would not be shortest): so going on only by the taut turns of the path settled
+  // loses no distance (the same argument as the corner search's).
   while (!open.empty()) {
     const auto [g, v] = open.pop();
     if (g > bend[static_cast<std::size_t>(v)]) continue;
-    for (const geometry::CornerEdge& e : graph.edges_of(v)) {
+    const auto onward = v == source ? graph.edges_of(v) : graph.onward_edges(v, work.arrival[static_cast<std::size_t>(v)]);
+    for (const geometry::CornerEdge& e : onward) {
       const double ng = g + e.length;
       if (ng < bend[static_cast<std::size_t>(e.to)]) {
         bend[static_cast<std::size_t>(e.to)] = ng;
+        work.arrival[static_cast<std::size_t>(e.to)] = graph.direction_angle(v, e);
         open.push(ng, e.to);
       }
     }
