@@ -123,13 +123,13 @@ void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const in
   const CellSides& sides = graph.sides;
   auto& stack = scratch.stack;
   stack.clear();
-  // The start cells are convex and hold p: all of each is seen.
+  // The start cells are convex and hold p: all of each is seen. (A side through p has its
+  // cell across among them too, by the contract on `cells`, so it starts no cone.)
   for (int cell : cells) {
     for (const CellSide& q : sides.of(cell)) {
       if (!upper_half || q.end0.y() >= p.y()) mark(q.corner0);
       if (!upper_half || q.end1.y() >= p.y()) mark(q.corner1);
       if (std::find(cells.begin(), cells.end(), q.next) != cells.end()) continue;
-      if (point_segment_distance(p, q.end0, q.end1) <= tol) continue;  // p is on it
       double lo = 0.0;
       double hi = 1.0;
       if (upper_half) keep_non_negative(lo, hi, q.end0.y() - p.y(), q.end1.y() - p.y());
