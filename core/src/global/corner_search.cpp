@@ -42,10 +42,17 @@ struct CornerWorkspace {
   }
 };
 
+CornerWorkspace& workspace() {
+  thread_local CornerWorkspace ws;
+  return ws;
+}
+
 }  // namespace
 
+void prepare_corner_search(std::size_t corners) { workspace().begin(corners); }
+
 SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
-  thread_local CornerWorkspace ws;
+  CornerWorkspace& ws = workspace();
   const geometry::CornerGraph& graph = *in.graph;
   ws.begin(graph.corner_count());
   for (const auto& [c, d] : in.goal_corners) {

@@ -34,4 +34,8 @@ struct CornerSearchInput {
 
 SearchPath corner_search(const CornerSearchInput& input, QueryStats& stats);
 
+/// Sets up the calling thread's search storage for a graph of `corners` corners (else its
+/// first search pays for touching it: about a millisecond per megabyte on a fresh page).
+void prepare_corner_search(std::size_t corners);
+
 }  // namespace cellfly::core::global::detail

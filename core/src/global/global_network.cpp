@@ -74,6 +74,7 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
                                   : std::array<int, 2>{bridges_.component[static_cast<std::size_t>(own.cell_a)],
                                                        bridges_.component[static_cast<std::size_t>(own.cell_b)]};
     }
+    prepare_thread();
     return;
   }
   nav_ = geometry::build_navigation_mesh(dec_);
@@ -230,10 +231,38 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
   return finish(result);
 }
 
+namespace {
+
+// Per-thread storage of the corner-graph queries, reused by successive queries.
+struct CornerQueryScratch {
+  geometry::VisibilityScratch visibility;
+  std::vector<int> seen;
+  std::vector<std::uint32_t> allowed;  // components a path may use, where equal to the stamp
+  std::uint32_t stamp = 0;
+};
+
+CornerQueryScratch& corner_query_scratch() {
+  thread_local CornerQueryScratch scratch;
+  return scratch;
+}
+
+}  // namespace
+
+void GlobalNetwork::prepare_thread() const {
+  if (!corners_) return;
+  CornerQueryScratch& s = corner_query_scratch();
+  if (s.visibility.seen.size() < corners_->corner_count()) {
+    s.visibility.seen.assign(corners_->corner_count(), 0);
+    s.visibility.stamp = 0;
+  }
+  (void)mark_allowed({}, {});
+  detail::prepare_corner_search(corners_->corner_count());
+}
+
 std::pair<const std::uint32_t*, std::uint32_t> GlobalNetwork::mark_allowed(const std::vector<int>& from_cells,
                                                                            const std::vector<int>& to_cells) const {
-  thread_local std::vector<std::uint32_t> allowed;
-  thread_local std::uint32_t stamp = 0;
+  std::vector<std::uint32_t>& allowed = corner_query_scratch().allowed;
+  std::uint32_t& stamp = corner_query_scratch().stamp;
   if (++stamp == 0) {
     std::fill(allowed.begin(), allowed.end(), 0U);
     stamp = 1;
@@ -248,8 +277,8 @@ std::pair<const std::uint32_t*, std::uint32_t> GlobalNetwork::mark_allowed(const
 
 detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goal, const std::vector<int>& start_cells,
                                               const std::vector<int>& goal_cells, QueryStats& stats) const {
-  thread_local geometry::VisibilityScratch scratch;
-  thread_local std::vector<int> seen;
+  geometry::VisibilityScratch& scratch = corner_query_scratch().visibility;
+  std::vector<int>& seen = corner_query_scratch().seen;
   detail::CornerSearchInput in;
   in.graph = &*corners_;
   in.landmarks = &landmarks_;
