@@ -217,8 +217,10 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
   // corner sweeps all round.
   std::vector<std::pair<int, int>> pairs;
   std::vector<std::pair<int, int>> end_pairs;  // (the taut end, the other)
-  reserve_in_huge_pages(pairs, 8 * n);
-  reserve_in_huge_pages(end_pairs, 8 * n);
+  // Reserved generously (untouched pages cost nothing): uniform coverage at L = 100,000 has
+  // 7.2 segments and 8.3 end segments per corner, and a reallocation copies them all.
+  reserve_in_huge_pages(pairs, 12 * n);
+  reserve_in_huge_pages(end_pairs, 12 * n);
   VisibilityScratch scratch;
   std::vector<int> seen;
   for (std::size_t v = 0; v < n; ++v) {
