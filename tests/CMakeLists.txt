@@ -21,6 +21,8 @@ endfunction()
 
 cellfly_test_suite(geometry cellfly::geometry)
 cellfly_test_suite(core cellfly::core)
+# The core tests also check a few of the library's internal pieces (core/src/global/*.hpp).
+target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 cellfly_test_suite(verify cellfly::verify)
 if(CELLFLY_BUILD_CLI)
   cellfly_test_suite(cli cellfly::core)

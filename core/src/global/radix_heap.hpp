@@ -19,21 +19,23 @@ class RadixHeap {
   /// Makes an emptied heap ready for a new search from key 0, keeping its buckets' storage.
   void restart() {
     for (std::vector<Entry>& b : buckets_) b.clear();
+    filled_ = 0;
     size_ = 0;
     last_ = 0;
   }
   void push(double key, int item) {
     const std::uint64_t k = std::max(bits(key), last_);
-    buckets_[bucket(k)].push_back({k, item});
+    put({k, item});
     ++size_;
   }
   std::pair<double, int> pop() {
     if (buckets_[0].empty()) {
-      std::size_t i = 1;
-      while (buckets_[i].empty()) ++i;
+      // The first filled bucket above 0 (filled_ has bit i - 1 for bucket i).
+      const auto i = static_cast<std::size_t>(__builtin_ctzll(filled_)) + 1;
       std::vector<Entry>& from = buckets_[i];
+      filled_ &= filled_ - 1;
       last_ = std::min_element(from.begin(), from.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; })->key;
-      for (const Entry& e : from) buckets_[bucket(e.key)].push_back(e);
+      for (const Entry& e : from) put(e);  // each into a bucket below i
       from.clear();
     }
     const Entry e = buckets_[0].back();
@@ -57,7 +59,13 @@ class RadixHeap {
   [[nodiscard]] std::size_t bucket(std::uint64_t k) const {
     return k == last_ ? 0 : static_cast<std::size_t>(64 - __builtin_clzll(k ^ last_));
   }
+  void put(const Entry& e) {
+    const std::size_t b = bucket(e.key);
+    buckets_[b].push_back(e);
+    if (b > 0) filled_ |= std::uint64_t{1} << (b - 1);
+  }
   std::array<std::vector<Entry>, 65> buckets_;
+  std::uint64_t filled_ = 0;  // bit i - 1 set while bucket i (1..64) holds entries
   std::uint64_t last_ = 0;
   std::size_t size_ = 0;
 };
