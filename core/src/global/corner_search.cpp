@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <span>
 
 namespace cellfly::core::global::detail {
 
@@ -71,8 +72,9 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
       }
     }
   }
+  const CornerRecord* records = in.records;
   auto bound = [&](int v) {
-    const double straight = (graph.corners[static_cast<std::size_t>(v)] - in.goal).norm();
+    const double straight = (records[v].position - in.goal).norm();
     return use_landmarks ? std::max(straight, in.landmarks->bound(v, goal_landmarks.data())) : straight;
   };
   RadixHeap open;  // keys g + bound (consistent: they never fall along a path)
@@ -81,8 +83,8 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
   // from one of the corner's two cells to the other (the uncovered wedge it wraps holds the
   // radical axis beyond the corner), so both their components are on that path.
   auto on_path = [&](int v) {
-    if (in.corner_components == nullptr) return true;
-    const std::array<int, 2>& comps = in.corner_components[static_cast<std::size_t>(v)];
+    if (in.allowed == nullptr) return true;
+    const std::array<int, 2>& comps = records[v].components;
     return comps[0] < 0 || (in.allowed[static_cast<std::size_t>(comps[0])] == in.allowed_stamp &&
                             in.allowed[static_cast<std::size_t>(comps[1])] == in.allowed_stamp);
   };
@@ -120,8 +122,12 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     }
     // Only the taut turns (the label is v's shortest path so far: a shortest path that went on
     // from v otherwise could be cut short, so it would not go through v).
-    for (const geometry::CornerEdge& e : graph.onward_edges(v, l.arrival)) {
-      reach(e.to, l.g + e.length, v, graph.direction_angle(v, e));
+    const CornerRecord& r = records[v];
+    const auto all = std::span<const geometry::CornerEdge>(graph.edges).subspan(
+        static_cast<std::size_t>(r.edges_begin), static_cast<std::size_t>(records[v + 1].edges_begin - r.edges_begin));
+    const float base = std::isnan(r.free_angle) ? 0.0F : r.free_angle;
+    for (const geometry::CornerEdge& e : geometry::CornerGraph::onward_run(all, r.free_angle, l.arrival)) {
+      reach(e.to, l.g + e.length, v, e.angle + base);
     }
   }
   SearchPath out;

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "cellfly/core/global/corner_record.hpp"
 #include "cellfly/core/global/global_network.hpp"
 #include "cellfly/core/global/landmarks.hpp"
 #include "cellfly/geometry/corner_graph.hpp"
@@ -23,10 +24,10 @@ struct CornerSearchInput {
   std::vector<std::pair<int, double>> start_corners;  ///< corners the start sees tautly, and how far
   std::vector<std::pair<int, double>> goal_corners;   ///< likewise for the goal
   std::vector<std::pair<int, double>> goal_seen;      ///< every corner the goal sees (for the landmarks' D(l, goal))
-  /// Optional: corner -> the components of its cells ({-1, -1}: always entered), and the
-  /// components a path may use (allowed[] equal to allowed_stamp: geometry::mark_paths); a
-  /// corner is entered only when both its components are allowed.
-  const std::array<int, 2>* corner_components = nullptr;
+  /// The graph's corner_records (positions, components, edge ranges, free angles), and the
+  /// components a path may use (allowed[] equal to allowed_stamp: geometry::mark_paths; null:
+  /// all); a corner is entered only when both its components are allowed.
+  const CornerRecord* records = nullptr;
   const std::uint32_t* allowed = nullptr;
   std::uint32_t allowed_stamp = 0;
   double tol = 1e-9;  ///< length tolerance (repeated bends closer than this are merged)

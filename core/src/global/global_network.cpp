@@ -66,14 +66,15 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
       landmarks_ = choose_landmarks(dec_, *corners_, tol_, count);
     }
     bridges_ = geometry::bridge_tree(dec_);
-    corner_components_.resize(corners_->corner_count());
-    for (std::size_t c = 0; c < corner_components_.size(); ++c) {
+    std::vector<std::array<int, 2>> components(corners_->corner_count());
+    for (std::size_t c = 0; c < components.size(); ++c) {
       const geometry::Portal& own = dec_.portals[static_cast<std::size_t>(corners_->portal_of[c])];
-      corner_components_[c] = corners_->more_cells[c] != 0
-                                  ? std::array<int, 2>{-1, -1}
-                                  : std::array<int, 2>{bridges_.component[static_cast<std::size_t>(own.cell_a)],
-                                                       bridges_.component[static_cast<std::size_t>(own.cell_b)]};
+      components[c] = corners_->more_cells[c] != 0
+                          ? std::array<int, 2>{-1, -1}
+                          : std::array<int, 2>{bridges_.component[static_cast<std::size_t>(own.cell_a)],
+                                               bridges_.component[static_cast<std::size_t>(own.cell_b)]};
     }
+    corner_records_ = corner_records(*corners_, components);
     prepare_thread();
     return;
   }
@@ -296,7 +297,7 @@ detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goa
       if (corners_->taut(c, d)) out.emplace_back(c, d.norm());
     }
   };
-  in.corner_components = corner_components_.data();
+  in.records = corner_records_.data();
   std::tie(in.allowed, in.allowed_stamp) = mark_allowed(start_cells, goal_cells);
   taut_seen(start, start_cells, in.start_corners, nullptr);
   taut_seen(goal, goal_cells, in.goal_corners, &in.goal_seen);
@@ -310,7 +311,7 @@ detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goa
 
 std::size_t GlobalNetwork::memory_bytes() const {
   return dec_.memory_bytes() + (corners_ ? corners_->memory_bytes() : 0) + landmarks_.memory_bytes() +
-         corner_components_.capacity() * sizeof(std::array<int, 2>) + nav_.memory_bytes() +
+         corner_records_.capacity() * sizeof(CornerRecord) + nav_.memory_bytes() +
          search_mesh_.memory_bytes() + bridges_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
          component_.capacity() * sizeof(int);
 }

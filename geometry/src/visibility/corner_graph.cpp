@@ -86,23 +86,7 @@ void rows_of(const CornerGraph& g, const std::vector<std::pair<int, int>>& pairs
 }  // namespace
 
 std::span<const CornerEdge> CornerGraph::onward_edges(int c, float arrival) const {
-  const std::span<const CornerEdge> all = edges_of(c);
-  const float base = free_angle[static_cast<std::size_t>(c)];
-  if (std::isnan(base)) return all;
-  constexpr auto kTwoPiF = static_cast<float>(kTwoPi);
-  float a = arrival - base;
-  a -= kTwoPiF * std::floor(a / kTwoPiF);
-  if (a > kTwoPiF - kTurnMargin) a -= kTwoPiF;
-  // The covered directions run from 0 to the far ray. Arriving at angle a < pi, the wedge is on
-  // the right: the path may turn right down to the ray at 0; else it is on the left, and the
-  // path may turn left up to the far ray.
-  std::size_t i = 0;
-  if (a < static_cast<float>(std::numbers::pi)) {
-    while (i < all.size() && all[i].angle <= a + kTurnMargin) ++i;
-    return all.first(i);
-  }
-  while (i < all.size() && all[all.size() - 1 - i].angle >= a - kTurnMargin) ++i;
-  return all.last(i);
+  return onward_run(edges_of(c), free_angle[static_cast<std::size_t>(c)], arrival);
 }
 
 void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const int> cells, double tol,

@@ -73,6 +73,25 @@ struct CornerGraph {
   /// a margin of kTurnMargin radians for rounding). A turn the other way, or past the ray, can
   /// be cut short. Every edge where the wedge is not known.
   [[nodiscard]] std::span<const CornerEdge> onward_edges(int c, float arrival) const;
+  /// onward_edges for a corner whose edges (sorted by angle) are `all` and whose free_angle
+  /// is `base` (for callers that keep these elsewhere).
+  [[nodiscard]] static std::span<const CornerEdge> onward_run(std::span<const CornerEdge> all, float base, float arrival) {
+    if (std::isnan(base)) return all;
+    constexpr float kTwoPiF = 6.28318530717958647692F;
+    float a = arrival - base;
+    a -= kTwoPiF * std::floor(a / kTwoPiF);
+    if (a > kTwoPiF - kTurnMargin) a -= kTwoPiF;
+    // The covered directions run from 0 to the far ray. Arriving at angle a < pi, the wedge is
+    // on the right: the path may turn right down to the ray at 0; else it is on the left, and
+    // the path may turn left up to the far ray.
+    std::size_t i = 0;
+    if (a < kTwoPiF / 2.0F) {
+      while (i < all.size() && all[i].angle <= a + kTurnMargin) ++i;
+      return all.first(i);
+    }
+    while (i < all.size() && all[all.size() - 1 - i].angle >= a - kTurnMargin) ++i;
+    return all.last(i);
+  }
   /// The angle from the x axis of edge e of corner c (an arrival direction at e.to).
   [[nodiscard]] float direction_angle(int c, const CornerEdge& e) const {
     const float base = free_angle[static_cast<std::size_t>(c)];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cellfly/core/global/box_grid.hpp"
+#include "cellfly/core/global/corner_record.hpp"
 #include "cellfly/core/global/landmarks.hpp"
 #include "cellfly/core/plan_result.hpp"
 #include "cellfly/core/scenario.hpp"
@@ -110,9 +111,10 @@ class GlobalNetwork {
   geometry::NavigationMesh nav_;
   geometry::MergedMesh search_mesh_;
   geometry::BridgeTree bridges_;  // of the search's cells: the search mesh's, or the power cells with the corner graph
-  // With the corner graph: the components of each corner's two cells, {-1, -1} where more than
-  // two cells meet at it (three circles through one point; such a corner is always entered).
-  std::vector<std::array<int, 2>> corner_components_;
+  // With the corner graph: what its search reads of each corner (corner_record.hpp), with the
+  // components of the corner's two cells, {-1, -1} where more than two cells meet at it (three
+  // circles through one point; such a corner is always entered).
+  std::vector<CornerRecord> corner_records_;
   BoxGrid power_grid_;
   BoxGrid mesh_grid_;
   std::vector<int> component_;
