@@ -125,9 +125,8 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     const CornerRecord& r = records[v];
     const auto all = std::span<const geometry::CornerEdge>(graph.edges).subspan(
         static_cast<std::size_t>(r.edges_begin), static_cast<std::size_t>(records[v + 1].edges_begin - r.edges_begin));
-    const float base = std::isnan(r.free_angle) ? 0.0F : r.free_angle;
     for (const geometry::CornerEdge& e : geometry::CornerGraph::onward_run(all, r.free_angle, l.arrival)) {
-      reach(e.to, l.g + e.length, v, e.angle + base);
+      reach(e.to, l.g + e.length, v, geometry::CornerGraph::direction_angle(r.free_angle, e));
     }
   }
   SearchPath out;

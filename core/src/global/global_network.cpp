@@ -251,12 +251,8 @@ CornerQueryScratch& corner_query_scratch() {
 
 void GlobalNetwork::prepare_thread() const {
   if (!corners_) return;
-  CornerQueryScratch& s = corner_query_scratch();
-  if (s.visibility.seen.size() < corners_->corner_count()) {
-    s.visibility.seen.assign(corners_->corner_count(), 0);
-    s.visibility.stamp = 0;
-  }
-  (void)mark_allowed({}, {});
+  corner_query_scratch().visibility.prepare(corners_->corner_count());
+  (void)mark_allowed({}, {});  // sizes the component marks
   detail::prepare_corner_search(corners_->corner_count());
 }
 

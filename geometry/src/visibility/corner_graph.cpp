@@ -91,10 +91,7 @@ std::span<const CornerEdge> CornerGraph::onward_edges(int c, float arrival) cons
 
 void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const int> cells, double tol,
                      VisibilityScratch& scratch, std::vector<int>& out, bool upper_half) {
-  if (scratch.seen.size() < graph.corner_count()) {
-    scratch.seen.assign(graph.corner_count(), 0);
-    scratch.stamp = 0;
-  }
+  scratch.prepare(graph.corner_count());
   if (++scratch.stamp == 0) {
     std::fill(scratch.seen.begin(), scratch.seen.end(), 0U);
     scratch.stamp = 1;

@@ -94,7 +94,10 @@ struct CornerGraph {
   }
   /// The angle from the x axis of edge e of corner c (an arrival direction at e.to).
   [[nodiscard]] float direction_angle(int c, const CornerEdge& e) const {
-    const float base = free_angle[static_cast<std::size_t>(c)];
+    return direction_angle(free_angle[static_cast<std::size_t>(c)], e);
+  }
+  /// The same, for an edge of a corner whose free_angle is `base`.
+  [[nodiscard]] static float direction_angle(float base, const CornerEdge& e) {
     return std::isnan(base) ? e.angle : e.angle + base;
   }
   static constexpr float kTurnMargin = 1e-4F;
@@ -129,6 +132,14 @@ struct VisibilityScratch {
   std::vector<Cone> stack;
   std::vector<int> cells;
   long steps = 0;  ///< cones followed through a cell, over all sweeps
+
+  /// Sizes the marks for a graph of `corners` corners (visible_corners does so when needed).
+  void prepare(std::size_t corners) {
+    if (seen.size() < corners) {
+      seen.assign(corners, 0);
+      stamp = 0;
+    }
+  }
 };
 
 /// Appends to `out` every corner that the point p sees (the segment stays in the coverage), each
