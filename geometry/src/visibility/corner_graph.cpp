@@ -51,8 +51,9 @@ float angle_from(double direction, float base) {
   return static_cast<float>(a);
 }
 
-// Compressed rows of directed segments from (from, to) pairs, each also the other way when
-// `both_ways`, each row sorted by angle.
+// Compressed rows of directed segments from (from, to) pairs, in the order of the pairs; for
+// the search's edges (`both_ways`: each pair also the other way) with their angles, each row
+// sorted by them. (End edges serve only the landmarks' last legs, in any order.)
 void rows_of(const CornerGraph& g, const std::vector<std::pair<int, int>>& pairs, bool both_ways,
              std::vector<int>& offsets, std::vector<CornerEdge>& edges) {
   const std::vector<Vec2>& corners = g.corners;
@@ -69,14 +70,17 @@ void rows_of(const CornerGraph& g, const std::vector<std::pair<int, int>>& pairs
   for (const auto& [a, b] : pairs) {
     const Vec2 d = corners[static_cast<std::size_t>(b)] - corners[static_cast<std::size_t>(a)];
     const double len = d.norm();
+    if (!both_ways) {
+      edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = {b, 0.0F, len};
+      continue;
+    }
     const double direction = std::atan2(d.y(), d.x());
     edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] =
         {b, angle_from(direction, g.free_angle[static_cast<std::size_t>(a)]), len};
-    if (both_ways) {
-      edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] =
-          {a, angle_from(direction + std::numbers::pi, g.free_angle[static_cast<std::size_t>(b)]), len};
-    }
+    edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] =
+        {a, angle_from(direction + std::numbers::pi, g.free_angle[static_cast<std::size_t>(b)]), len};
   }
+  if (!both_ways) return;
   for (std::size_t v = 0; v < n; ++v) {
     std::sort(edges.begin() + offsets[v], edges.begin() + offsets[v + 1],
               [](const CornerEdge& x, const CornerEdge& y) { return x.angle < y.angle || (x.angle == y.angle && x.to < y.to); });

@@ -25,7 +25,7 @@ struct CornerWedge {
 struct CornerEdge {
   int to = -1;
   /// The segment's direction, counterclockwise from its corner's CornerGraph::free_angle, in
-  /// [0, 2 pi) (from the x axis where the corner's wedge is not known).
+  /// [0, 2 pi) (from the x axis where the corner's wedge is not known); 0 in end edges.
   float angle = 0.0F;
   double length = 0.0;
 };
