@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <utility>
 
 #include "cellfly/geometry/disjoint_sets.hpp"
@@ -12,29 +13,42 @@ namespace cellfly::core::global {
 
 namespace {
 
+// A corner as the landmarks' Dijkstra reads it: what a pop needs, in one place.
+struct Node {
+  double bend;    // the shortest path so far that may bend at the corner reached
+  float arrival;  // the direction of its last leg, from the x axis
+  float base;     // CornerGraph::free_angle
+  int begin;      // the corner's edges
+  int end;
+};
+
 // What the landmarks' searches reuse from one to the next: fresh memory is slow to touch.
 struct Work {
   detail::RadixHeap open;
   geometry::VisibilityScratch scratch;
   std::vector<int> seen;
-  std::vector<double> bend;  // paths that may bend at the corner reached
+  std::vector<Node> nodes;
   std::vector<double> d;
-  std::vector<float> arrival;  // the direction of the last leg of bend[v]'s path, from the x axis
+
+  explicit Work(const geometry::CornerGraph& graph) : nodes(graph.corner_count()), d(graph.corner_count()) {
+    for (std::size_t v = 0; v < nodes.size(); ++v) {
+      nodes[v] = {Landmarks::kUnreached, 0.0F, graph.free_angle[v], graph.offsets[v], graph.offsets[v + 1]};
+    }
+  }
 };
 
 // Shortest-path distances in the coverage from corner `source` to every corner, into work.d.
 void distances_from(const geometry::CoverageDecomposition& dec, const geometry::CornerGraph& graph, double tol, int source,
                     Work& work) {
-  std::vector<double>& bend = work.bend;
+  std::vector<Node>& nodes = work.nodes;
   std::vector<double>& d = work.d;
-  bend.assign(graph.corner_count(), Landmarks::kUnreached);
-  d.assign(graph.corner_count(), Landmarks::kUnreached);
-  work.arrival.resize(graph.corner_count());
+  for (Node& x : nodes) x.bend = Landmarks::kUnreached;
+  std::fill(d.begin(), d.end(), Landmarks::kUnreached);
   detail::RadixHeap& open = work.open;
   open.restart();
   const geometry::Vec2& from = graph.corners[static_cast<std::size_t>(source)];
   d[static_cast<std::size_t>(source)] = 0.0;
-  bend[static_cast<std::size_t>(source)] = 0.0;
+  nodes[static_cast<std::size_t>(source)].bend = 0.0;
   open.push(0.0, source);
   work.seen.clear();
   geometry::visible_from_corner(dec, graph, source, tol, work.scratch, work.seen);
@@ -42,9 +56,10 @@ void distances_from(const geometry::CoverageDecomposition& dec, const geometry::
     const geometry::Vec2 leg = graph.corners[static_cast<std::size_t>(c)] - from;
     const double len = leg.norm();
     d[static_cast<std::size_t>(c)] = std::min(d[static_cast<std::size_t>(c)], len);
-    if (graph.taut(c, leg) && len < bend[static_cast<std::size_t>(c)]) {
-      bend[static_cast<std::size_t>(c)] = len;
-      work.arrival[static_cast<std::size_t>(c)] = static_cast<float>(std::atan2(leg.y(), leg.x()));
+    Node& y = nodes[static_cast<std::size_t>(c)];
+    if (graph.taut(c, leg) && len < y.bend) {
+      y.bend = len;
+      y.arrival = static_cast<float>(std::atan2(leg.y(), leg.x()));
       open.push(len, c);
     }
   }
@@ -52,24 +67,29 @@ void distances_from(const geometry::CoverageDecomposition& dec, const geometry::
   // allows the turn the shortest paths through it take (one that did not could be cut short,
   // and they would not be shortest): so going on only by the taut turns of the path settled
   // loses no distance (the same argument as the corner search's).
+  const std::span<const geometry::CornerEdge> edges(graph.edges);
   while (!open.empty()) {
     const auto [g, v] = open.pop();
-    if (g > bend[static_cast<std::size_t>(v)]) continue;
-    const auto onward = v == source ? graph.edges_of(v) : graph.onward_edges(v, work.arrival[static_cast<std::size_t>(v)]);
+    const Node x = nodes[static_cast<std::size_t>(v)];
+    if (g > x.bend) continue;
+    const auto all = edges.subspan(static_cast<std::size_t>(x.begin), static_cast<std::size_t>(x.end - x.begin));
+    const auto onward = v == source ? all : geometry::CornerGraph::onward_run(all, x.base, x.arrival);
     for (const geometry::CornerEdge& e : onward) {
       const double ng = g + e.length;
-      if (ng < bend[static_cast<std::size_t>(e.to)]) {
-        bend[static_cast<std::size_t>(e.to)] = ng;
-        work.arrival[static_cast<std::size_t>(e.to)] = graph.direction_angle(v, e);
+      Node& y = nodes[static_cast<std::size_t>(e.to)];
+      if (ng < y.bend) {
+        y.bend = ng;
+        y.arrival = geometry::CornerGraph::direction_angle(x.base, e);
         open.push(ng, e.to);
       }
     }
   }
   for (std::size_t v = 0; v < graph.corner_count(); ++v) {
-    if (bend[v] == Landmarks::kUnreached) continue;
-    d[v] = std::min(d[v], bend[v]);
+    const double bend = nodes[v].bend;
+    if (bend == Landmarks::kUnreached) continue;
+    d[v] = std::min(d[v], bend);
     for (const geometry::CornerEdge& e : graph.end_edges_of(static_cast<int>(v))) {
-      d[static_cast<std::size_t>(e.to)] = std::min(d[static_cast<std::size_t>(e.to)], bend[v] + e.length);
+      d[static_cast<std::size_t>(e.to)] = std::min(d[static_cast<std::size_t>(e.to)], bend + e.length);
     }
   }
 }
@@ -103,7 +123,9 @@ Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geo
   // Start in the largest connected part of the graph.
   geometry::DisjointSets parts(n);
   for (std::size_t v = 0; v < n; ++v) {
-    for (const geometry::CornerEdge& e : graph.edges_of(static_cast<int>(v))) parts.join_into(static_cast<int>(v), e.to);
+    for (const geometry::CornerEdge& e : graph.edges_of(static_cast<int>(v))) {
+      if (e.to > static_cast<int>(v)) parts.join_into(static_cast<int>(v), e.to);  // each segment once
+    }
   }
   int parts_count = 0;
   const std::vector<int> part = parts.labels(parts_count);
@@ -121,7 +143,7 @@ Landmarks choose_landmarks(const geometry::CoverageDecomposition& dec, const geo
       next = static_cast<int>(v);
     }
   }
-  Work work;
+  Work work(graph);
   std::vector<double> nearest(n, Landmarks::kUnreached);
   // Row-major (a corner's distances together), filled a column per landmark.
   geometry::reserve_in_huge_pages(lm.distances, n * count);

@@ -140,10 +140,14 @@ void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const in
     for (std::size_t j = first; j < last; ++j) {
       if (j == static_cast<std::size_t>(n.twin)) continue;
       const CellSide& q = sides.sides[j];
-      const double r0 = cross(dr, q.end0 - p);
-      const double r1 = cross(dr, q.end1 - p);
-      const double l0 = cross(dl, q.end0 - p);
-      const double l1 = cross(dl, q.end1 - p);
+      const Vec2 e0 = q.end0 - p;
+      const Vec2 e1 = q.end1 - p;
+      const double r0 = cross(dr, e0);
+      const double r1 = cross(dr, e1);
+      if (r0 < -eps_r && r1 < -eps_r) continue;  // wholly right of the cone: nothing seen, no cone
+      const double l0 = cross(dl, e0);
+      const double l1 = cross(dl, e1);
+      if (l0 > eps_l && l1 > eps_l) continue;    // wholly left of it
       // Corners on the cone's edges (within tolerance) are seen: the ray grazes them.
       if (r0 >= -eps_r && l0 <= eps_l) mark(q.corner0);
       if (r1 >= -eps_r && l1 <= eps_l) mark(q.corner1);
@@ -160,7 +164,21 @@ void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const in
 void cells_at_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol, std::vector<int>& cells) {
   const Portal& own = dec.portals[static_cast<std::size_t>(graph.portal_of[static_cast<std::size_t>(c)])];
   cells.assign({own.cell_a, own.cell_b});
-  add_cells_through(dec, graph.corners[static_cast<std::size_t>(c)], tol, cells);
+  // add_cells_through, over the cells' sides: the same portals in the same order, laid out
+  // cell by cell in Z-order (the decomposition's portals of consecutive corners are scattered).
+  const Vec2& p = graph.corners[static_cast<std::size_t>(c)];
+  // Far outside a side's bounding box, the side is farther than tol (most are).
+  const double far = 2.0 * tol;
+  auto outside_box = [&](const CellSide& q) {
+    return p.x() < std::min(q.end0.x(), q.end1.x()) - far || p.x() > std::max(q.end0.x(), q.end1.x()) + far ||
+           p.y() < std::min(q.end0.y(), q.end1.y()) - far || p.y() > std::max(q.end0.y(), q.end1.y()) + far;
+  };
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    for (const CellSide& q : graph.sides.of(cells[k])) {
+      if (outside_box(q) || point_segment_distance(p, q.end0, q.end1) > tol) continue;
+      if (std::find(cells.begin(), cells.end(), q.next) == cells.end()) cells.push_back(q.next);
+    }
+  }
 }
 
 void visible_from_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,
