@@ -258,38 +258,47 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
     }
   }
 
-  // Rows: each cell's portals counter-clockwise (the order of its edges around the vertex).
-  std::vector<std::vector<int>> rows(disks.size());
+  // Rows: each cell's portals counter-clockwise (the order of its edges around the vertex),
+  // gathered vertex by vertex into one list, then laid out cell by cell.
+  std::vector<int> gathered;
+  gathered.reserve(2 * out.portals.size());
+  std::vector<std::pair<int, int>> row_of(disks.size(), {0, 0});  // cell -> (first in gathered, count)
   if (rt.dimension() == 2) {
     for (Regular::Vertex_handle v : rt.finite_vertex_handles()) {
+      const auto first = static_cast<int>(gathered.size());
       Regular::Edge_circulator ec = rt.incident_edges(v);
       const Regular::Edge_circulator done = ec;
-      auto& row = rows[static_cast<std::size_t>(v->info())];
       do {
         if (rt.is_infinite(*ec)) continue;
         const int k = ec->first->info().portal[static_cast<std::size_t>(ec->second)];
-        if (k >= 0) row.push_back(k);
+        if (k >= 0) gathered.push_back(k);
       } while (++ec != done);
+      row_of[static_cast<std::size_t>(v->info())] = {first, static_cast<int>(gathered.size()) - first};
     }
   } else {
+    std::vector<std::vector<int>> rows(disks.size());
     for (std::size_t k = 0; k < out.portals.size(); ++k) {
       rows[static_cast<std::size_t>(out.portals[k].cell_a)].push_back(static_cast<int>(k));
       rows[static_cast<std::size_t>(out.portals[k].cell_b)].push_back(static_cast<int>(k));
     }
+    for (std::size_t c = 0; c < disks.size(); ++c) {
+      row_of[c] = {static_cast<int>(gathered.size()), static_cast<int>(rows[c].size())};
+      gathered.insert(gathered.end(), rows[c].begin(), rows[c].end());
+    }
   }
   out.portal_offsets.assign(disks.size() + 1, 0);
+  for (std::size_t c = 0; c < disks.size(); ++c) out.portal_offsets[c + 1] = out.portal_offsets[c] + row_of[c].second;
+  out.portal_ids.resize(static_cast<std::size_t>(out.portal_offsets.back()));
   for (std::size_t c = 0; c < disks.size(); ++c) {
-    out.portal_offsets[c + 1] = out.portal_offsets[c] + static_cast<int>(rows[c].size());
+    std::copy_n(gathered.begin() + row_of[c].first, row_of[c].second, out.portal_ids.begin() + out.portal_offsets[c]);
   }
-  out.portal_ids.reserve(static_cast<std::size_t>(out.portal_offsets.back()));
-  for (const auto& row : rows) out.portal_ids.insert(out.portal_ids.end(), row.begin(), row.end());
 
   // A cell without portals is either the whole disk (its centre beats every neighbour) or
   // empty (the disk is covered by others).
   for (Regular::Vertex_handle v : rt.finite_vertex_handles()) {
     const auto c = static_cast<std::size_t>(v->info());
     out.has_cell[c] = 1;
-    if (!rows[c].empty()) continue;
+    if (row_of[c].second > 0) continue;
     const Disk& d = disks[c];
     bool beats_all = true;
     if (rt.dimension() >= 1) {
