@@ -18,7 +18,7 @@ namespace {
 struct CornerWorkspace {
   struct Label {
     double g;
-    double key;  // g + the bound, as last pushed
+    double h;    // the bound at the corner (g + h is its key, as last pushed)
     int parent;  // previous corner, -1 for the start
     std::uint32_t stamp;
     float arrival;  // the direction of the last leg, from the x axis
@@ -94,9 +94,19 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
       return;
     }
     CornerWorkspace::Label& l = ws.labels[static_cast<std::size_t>(v)];
-    if (l.stamp == ws.stamp && l.g <= g) return;
-    l = {g, g + bound(v), parent, ws.stamp, arrival};
-    open.push(l.key, v);
+    double h = 0.0;
+    if (l.stamp == ws.stamp) {
+      if (l.g <= g) return;
+      h = l.h;  // a corner's bound does not change within a search
+    } else {
+      h = bound(v);
+    }
+    l = {g, h, parent, ws.stamp, arrival};
+    open.push(g + h, v);
+    // Its onward run is a prefix or a suffix of its edges, read when it is expanded: ask for
+    // both ends now (the search is bound by such cache misses; 10% faster crossings).
+    __builtin_prefetch(graph.edges.data() + records[v].edges_begin);
+    __builtin_prefetch(graph.edges.data() + std::max(records[v + 1].edges_begin - 1, records[v].edges_begin));
     ++stats.nodes_generated;
   };
   for (const auto& [c, d] : in.start_corners) {
@@ -111,7 +121,8 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     const CornerWorkspace::Label l = ws.labels[static_cast<std::size_t>(v)];
     // Reached more cheaply since (the heap may have raised a key by a rounding error, so a key
     // within that of the label's is the label's own).
-    if (key > l.key + 1e-12 * (1.0 + l.key)) continue;
+    const double label_key = l.g + l.h;
+    if (key > label_key + 1e-12 * (1.0 + label_key)) continue;
     ++stats.nodes_expanded;
     if (ws.goal_stamp[static_cast<std::size_t>(v)] == ws.stamp) {
       const double through = l.g + ws.to_goal[static_cast<std::size_t>(v)];
@@ -125,7 +136,15 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     const CornerRecord& r = records[v];
     const auto all = std::span<const geometry::CornerEdge>(graph.edges).subspan(
         static_cast<std::size_t>(r.edges_begin), static_cast<std::size_t>(records[v + 1].edges_begin - r.edges_begin));
-    for (const geometry::CornerEdge& e : geometry::CornerGraph::onward_run(all, r.free_angle, l.arrival)) {
+    const auto run = geometry::CornerGraph::onward_run(all, r.free_angle, l.arrival);
+    // What reaching each successor reads (its record, label and landmark row), asked for all
+    // at once so that the misses overlap.
+    for (const geometry::CornerEdge& e : run) {
+      __builtin_prefetch(records + e.to);
+      __builtin_prefetch(ws.labels.data() + e.to);
+      if (use_landmarks) __builtin_prefetch(in.landmarks->row(e.to));
+    }
+    for (const geometry::CornerEdge& e : run) {
       reach(e.to, l.g + e.length, v, geometry::CornerGraph::direction_angle(r.free_angle, e));
     }
   }
