@@ -261,5 +261,45 @@ TEST(CoverageDecompositionProperty, UnequalRadiiMatchBruteForce) {
                                  20240602, 150);
 }
 
+// Equal radii are decomposed by a Delaunay triangulation (the power diagram is then the Voronoi
+// diagram), unequal ones by the regular triangulation: a far-away disk of another radius makes
+// the same disks take the other way, and the portals and rows must not change.
+TEST(CoverageDecompositionProperty, DelaunayAndRegularTriangulationsAgree) {
+  cellfly::testing::check_seeded(
+      [] {
+        const std::vector<Disk> disks = random_disks(*uniform_in(1, 40), true);
+        std::vector<Disk> with_far = disks;
+        with_far.push_back({{1e6, 1e6}, 0.3});  // separate from every other: no portal of its own
+        const CoverageDecomposition a = decompose_coverage(disks);
+        const CoverageDecomposition b = decompose_coverage(with_far);
+        RC_ASSERT(a.portals.size() == b.portals.size());
+        for (std::size_t k = 0; k < a.portals.size(); ++k) {
+          const Portal& p = a.portals[k];
+          const Portal& q = b.portals[k];
+          RC_ASSERT(p.cell_a == q.cell_a);
+          RC_ASSERT(p.cell_b == q.cell_b);
+          RC_ASSERT(p.corner0 == q.corner0);
+          RC_ASSERT(p.corner1 == q.corner1);
+          RC_ASSERT(near(p.end0, q.end0, 1e-9));
+          RC_ASSERT(near(p.end1, q.end1, 1e-9));
+        }
+        for (int c = 0; c < static_cast<int>(disks.size()); ++c) {
+          RC_ASSERT(a.has_cell[static_cast<std::size_t>(c)] == b.has_cell[static_cast<std::size_t>(c)]);
+          RC_ASSERT(a.isolated[static_cast<std::size_t>(c)] == b.isolated[static_cast<std::size_t>(c)]);
+          // The same counter-clockwise cycle of portals, from wherever each starts.
+          std::vector<int> ra(a.portals_of(c).begin(), a.portals_of(c).end());
+          std::vector<int> rb(b.portals_of(c).begin(), b.portals_of(c).end());
+          RC_ASSERT(ra.size() == rb.size());
+          if (ra.empty()) continue;
+          std::rotate(ra.begin(), std::min_element(ra.begin(), ra.end()), ra.end());
+          std::rotate(rb.begin(), std::min_element(rb.begin(), rb.end()), rb.end());
+          RC_ASSERT(ra == rb);
+        }
+        RC_ASSERT(b.has_cell.back() == 1);
+        RC_ASSERT(b.isolated.back() == 1);
+      },
+      20261214, 200);
+}
+
 }  // namespace
 }  // namespace cellfly::geometry

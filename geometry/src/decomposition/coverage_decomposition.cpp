@@ -1,7 +1,9 @@
 // The only translation unit of the decomposition that sees CGAL: a regular triangulation with
-// exact predicates gives the power diagram's adjacency; everything else is double arithmetic.
+// exact predicates gives the power diagram's adjacency (a Delaunay triangulation where every
+// radius is the same); everything else is double arithmetic.
 #include "cellfly/geometry/coverage_decomposition.hpp"
 
+#include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
 #include <CGAL/Regular_triangulation_face_base_2.h>
@@ -39,6 +41,17 @@ using FaceBase = CGAL::Triangulation_face_base_with_info_2<FaceData, Kernel,
                                                            CGAL::Regular_triangulation_face_base_2<Kernel>>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Regular = CGAL::Regular_triangulation_2<Kernel, Tds>;
+// Equal radii make the power diagram the Voronoi diagram: the Delaunay triangulation, cheaper to
+// build than the regular one (no weights in its predicates, no hidden points to keep).
+using Delaunay = CGAL::Delaunay_triangulation_2<
+    Kernel, CGAL::Triangulation_data_structure_2<CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>,
+                                                 CGAL::Triangulation_face_base_with_info_2<FaceData, Kernel>>>;
+
+// A disk as a site of either triangulation.
+Regular::Weighted_point site_of(const Disk& d, const Regular*) {
+  return {Regular::Bare_point(d.center.x(), d.center.y()), d.radius * d.radius};
+}
+Delaunay::Point site_of(const Disk& d, const Delaunay*) { return {d.center.x(), d.center.y()}; }
 
 
 void validate(const std::vector<Disk>& disks) {
@@ -177,32 +190,29 @@ std::size_t CoverageDecomposition::memory_bytes() const {
          has_cell.capacity() + isolated.capacity();
 }
 
-CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
-  validate(disks);
-  CoverageDecomposition out;
-  out.disks = disks;
-  out.representative = representatives(disks);
-  out.has_cell.assign(disks.size(), 0);
-  out.isolated.assign(disks.size(), 0);
+namespace {
 
-  std::vector<std::pair<Regular::Weighted_point, int>> sites;
+// The portals, rows and cells of `out` (whose disks and representatives are set) from the
+// triangulation `Regular` or, for equal radii, `Delaunay`.
+template <class Triangulation>
+void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
+  using Regular = Triangulation;  // the code reads the same for both
+  const Regular* const kind = nullptr;
+  std::vector<std::pair<decltype(site_of(disks.front(), kind)), int>> sites;
   sites.reserve(disks.size());
   for (std::size_t i = 0; i < disks.size(); ++i) {
     if (out.representative[i] != static_cast<int>(i)) continue;
-    const Disk& d = disks[i];
-    sites.emplace_back(Regular::Weighted_point(Regular::Bare_point(d.center.x(), d.center.y()),
-                                               d.radius * d.radius),
-                       static_cast<int>(i));
+    sites.emplace_back(site_of(disks[i], kind), static_cast<int>(i));
   }
   Regular rt;
   rt.insert(sites.begin(), sites.end());
-  auto disk_of = [&](Regular::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
+  auto disk_of = [&](typename Regular::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
 
   // Power vertices, once per face.
   std::vector<EdgeEnd> face_end;
   if (rt.dimension() == 2) {
     face_end.reserve(rt.number_of_faces());
-    for (Regular::Face_handle f : rt.finite_face_handles()) {
+    for (typename Regular::Face_handle f : rt.finite_face_handles()) {
       f->info().index = static_cast<int>(face_end.size());
       EdgeEnd e;
       e.bounded = true;
@@ -212,20 +222,20 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
       face_end.push_back(e);
     }
   }
-  auto end_of = [&](Regular::Face_handle f) {
+  auto end_of = [&](typename Regular::Face_handle f) {
     return rt.is_infinite(f) ? EdgeEnd{} : face_end[static_cast<std::size_t>(f->info().index)];
   };
 
   // Edges in a canonical order and direction (lower station first). CGAL reports each edge
   // from the face of lower address, so its own order and direction depend on the memory
   // layout, and with them the portals' numbering and the last bits of their ends.
-  auto stations_of = [](const Regular::Edge& e) {
+  auto stations_of = [](const typename Regular::Edge& e) {
     return std::make_pair(e.first->vertex(Regular::ccw(e.second))->info(), e.first->vertex(Regular::cw(e.second))->info());
   };
   // Each pair of stations has at most one edge: sort by the pair, read once per edge.
-  std::vector<std::pair<std::uint64_t, Regular::Edge>> keyed;
+  std::vector<std::pair<std::uint64_t, typename Regular::Edge>> keyed;
   keyed.reserve(3 * sites.size());
-  for (const Regular::Edge& e : rt.finite_edges()) {
+  for (const typename Regular::Edge& e : rt.finite_edges()) {
     const auto [a, b] = stations_of(e);
     keyed.emplace_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
                            static_cast<std::uint32_t>(std::max(a, b)),
@@ -234,7 +244,7 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
   std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   reserve_in_huge_pages(out.portals, 3 * sites.size());
   for (const auto& [key, e] : keyed) {
-    const Regular::Face_handle f = e.first;
+    const typename Regular::Face_handle f = e.first;
     const int i = e.second;
     auto [a, b] = stations_of(e);
     EdgeEnd left_end;
@@ -253,7 +263,7 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
     out.portals.push_back(p);
     if (rt.dimension() == 2) {
       f->info().portal[static_cast<std::size_t>(i)] = index;
-      const Regular::Face_handle g = f->neighbor(i);
+      const typename Regular::Face_handle g = f->neighbor(i);
       g->info().portal[static_cast<std::size_t>(g->index(f))] = index;
     }
   }
@@ -264,10 +274,10 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
   gathered.reserve(2 * out.portals.size());
   std::vector<std::pair<int, int>> row_of(disks.size(), {0, 0});  // cell -> (first in gathered, count)
   if (rt.dimension() == 2) {
-    for (Regular::Vertex_handle v : rt.finite_vertex_handles()) {
+    for (typename Regular::Vertex_handle v : rt.finite_vertex_handles()) {
       const auto first = static_cast<int>(gathered.size());
-      Regular::Edge_circulator ec = rt.incident_edges(v);
-      const Regular::Edge_circulator done = ec;
+      typename Regular::Edge_circulator ec = rt.incident_edges(v);
+      const typename Regular::Edge_circulator done = ec;
       do {
         if (rt.is_infinite(*ec)) continue;
         const int k = ec->first->info().portal[static_cast<std::size_t>(ec->second)];
@@ -295,15 +305,15 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
 
   // A cell without portals is either the whole disk (its centre beats every neighbour) or
   // empty (the disk is covered by others).
-  for (Regular::Vertex_handle v : rt.finite_vertex_handles()) {
+  for (typename Regular::Vertex_handle v : rt.finite_vertex_handles()) {
     const auto c = static_cast<std::size_t>(v->info());
     out.has_cell[c] = 1;
     if (row_of[c].second > 0) continue;
     const Disk& d = disks[c];
     bool beats_all = true;
     if (rt.dimension() >= 1) {
-      Regular::Vertex_circulator vc = rt.incident_vertices(v);
-      const Regular::Vertex_circulator vdone = vc;
+      typename Regular::Vertex_circulator vc = rt.incident_vertices(v);
+      const typename Regular::Vertex_circulator vdone = vc;
       if (vc != nullptr) {
         do {
           if (rt.is_infinite(vc)) continue;
@@ -313,6 +323,23 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
       }
     }
     out.isolated[c] = beats_all ? 1 : 0;
+  }
+}
+
+}  // namespace
+
+CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
+  validate(disks);
+  CoverageDecomposition out;
+  out.disks = disks;
+  out.representative = representatives(disks);
+  out.has_cell.assign(disks.size(), 0);
+  out.isolated.assign(disks.size(), 0);
+  const bool equal_radii = std::all_of(disks.begin(), disks.end(), [&](const Disk& d) { return d.radius == disks.front().radius; });
+  if (equal_radii) {
+    triangulate<Delaunay>(disks, out);
+  } else {
+    triangulate<Regular>(disks, out);
   }
   return out;
 }
