@@ -239,8 +239,9 @@ std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, 
       const Vec2& q = g.corners[static_cast<std::size_t>(w)];
       if (!options.full_sweeps && !(q.y() > p.y() || (q.y() == p.y() && q.x() > p.x()))) continue;
       const Vec2 d = q - p;
-      const bool at_v = g.taut(static_cast<int>(v), d);
-      const bool at_w = g.taut(w, d);
+      const double length = d.norm();
+      const bool at_v = g.taut(static_cast<int>(v), d, length);
+      const bool at_w = g.taut(w, d, length);
       if (at_v && at_w) {
         pairs.emplace_back(std::min(static_cast<int>(v), w), std::max(static_cast<int>(v), w));
       } else if (at_v) {

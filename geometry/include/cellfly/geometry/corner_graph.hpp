@@ -103,11 +103,13 @@ struct CornerGraph {
   static constexpr float kTurnMargin = 1e-4F;
   /// Whether a segment along direction d may be a leg of a shortest path that bends at corner
   /// c: false when c's wedge lies on both sides of the segment's line (by a margin for rounding).
-  [[nodiscard]] bool taut(int c, const Vec2& d) const {
+  [[nodiscard]] bool taut(int c, const Vec2& d) const { return taut(c, d, d.norm()); }
+  /// The same, given |d|.
+  [[nodiscard]] bool taut(int c, const Vec2& d, double length) const {
     const CornerWedge& w = wedges[static_cast<std::size_t>(c)];
     const double sa = cross(d, w.ray_a);
     const double sb = cross(d, w.ray_b);
-    const double margin = 1e-12 * d.norm();
+    const double margin = 1e-12 * length;
     return !((sa > margin && sb < -margin) || (sa < -margin && sb > margin));
   }
   [[nodiscard]] std::size_t memory_bytes() const {
