@@ -111,7 +111,7 @@ int farthest(const std::vector<double>& nearest) {
 }  // namespace
 
 std::size_t automatic_landmark_count(const geometry::CornerGraph& graph, double budget) {
-  constexpr double kScansPerSweepStep = 3.5;
+  constexpr double kScansPerSweepStep = 4.2;
   constexpr double kFewest = 4.0;
   constexpr double kMost = 20.0;
   const double edges = std::max(1.0, static_cast<double>(graph.edges.size()));

@@ -74,14 +74,14 @@ TEST(LandmarksProperty, DistancesAreShortestPathsAndBoundsHold) {
       4401, 100);
 }
 
-// The budget left after the sweeps (3.5 edge scans per step), divided by the edges, within 4..20.
+// The budget left after the sweeps (4.2 edge scans per step), divided by the edges, within 4..20.
 TEST(Landmarks, AutomaticCountFillsTheBudgetLeftByTheSweeps) {
   geometry::CornerGraph g;
   g.edges.resize(3'000'000);
   g.sweep_steps = 2'000'000;
-  EXPECT_EQ(automatic_landmark_count(g, 52e6), 15U);  // (52 - 7) / 3
-  g.sweep_steps = 2'100'000;
-  EXPECT_EQ(automatic_landmark_count(g, 52e6), 14U);  // 44.65 / 3, rounded down
+  EXPECT_EQ(automatic_landmark_count(g, 52.2e6), 14U);  // (52.2 - 8.4) / 3 = 14.6, rounded down
+  g.sweep_steps = 1'000'000;
+  EXPECT_EQ(automatic_landmark_count(g, 52.2e6), 16U);  // (52.2 - 4.2) / 3
   g.sweep_steps = 20'000'000;
   EXPECT_EQ(automatic_landmark_count(g, 52e6), 4U);  // nothing left: the fewest
   g.edges.resize(1'000'000);

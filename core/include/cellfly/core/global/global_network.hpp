@@ -47,7 +47,7 @@ struct GlobalOptions {
   /// Landmark bounds for the corner graph's search: this many (0: the straight line only), or
   /// when unset as many as landmark_budget allows (automatic_landmark_count).
   std::optional<std::size_t> landmarks;
-  double landmark_budget = 49e6;  ///< edge scans for the sweeps and the landmarks together
+  double landmark_budget = 62.5e6;  ///< edge scans for the sweeps and the landmarks together
   /// No landmarks on graphs with fewer corners (their searches are short without them).
   std::size_t landmarks_from_corners = 4096;
 };

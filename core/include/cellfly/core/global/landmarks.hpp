@@ -40,7 +40,7 @@ struct Landmarks {
 
 /// How many landmarks a graph gets by default: as many as fit in what its build's sweeps leave
 /// of a preprocessing budget, counted in edge scans (a landmark's Dijkstra scans every edge
-/// once; a sweep step costs about 3.5 scans, measured), between 4 and 20. Where the sweeps were
+/// once; a sweep step costs about 4.2 scans, measured), between 4 and 20. Where the sweeps were
 /// cheap the searches wind through sparse coverage and gain most from more landmarks.
 std::size_t automatic_landmark_count(const geometry::CornerGraph& graph, double budget);
 
