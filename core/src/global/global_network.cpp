@@ -85,6 +85,7 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
   every_end_numbered_ = std::all_of(search_mesh_.mesh.portals.begin(), search_mesh_.mesh.portals.end(),
                                     [](const geometry::Portal& p) { return p.vertex0 >= 0 && p.vertex1 >= 0; });
   geometry::mark_bridges(bridges_, search_mesh_.mesh);
+  prepare_thread();
 }
 
 GlobalNetwork::GlobalNetwork(const Scenario& scenario, const GlobalOptions& options)
@@ -250,9 +251,12 @@ CornerQueryScratch& corner_query_scratch() {
 }  // namespace
 
 void GlobalNetwork::prepare_thread() const {
-  if (!corners_) return;
-  corner_query_scratch().visibility.prepare(corners_->corner_count());
   (void)mark_allowed({}, {});  // sizes the component marks
+  if (!corners_) {
+    detail::prepare_interval_search(search_mesh_.mesh, nav_.vertices.size(), every_end_numbered_);
+    return;
+  }
+  corner_query_scratch().visibility.prepare(corners_->corner_count());
   detail::prepare_corner_search(corners_->corner_count());
 }
 

@@ -105,6 +105,12 @@ struct Workspace {
   }
 };
 
+// Roots are corners (the mesh's vertices) and, unless every portal end is a corner, the
+// portals' two ends.
+std::size_t root_ids(std::size_t vertices, bool every_end_numbered, std::size_t portals) {
+  return vertices + (every_end_numbered ? 0 : 2 * portals);
+}
+
 // One per direction of the search.
 Workspace& workspace(int side) {
   thread_local Workspace ws[2];
@@ -173,7 +179,7 @@ class IntervalSearch {
         nodes_(ws_.nodes),
         open_(ws_.heap),
         vertex_ids_(static_cast<int>(in.vertex_count)) {
-    ws_.begin(in.vertex_count + (in.every_end_numbered ? 0 : 2 * mesh_.portals.size()));
+    ws_.begin(root_ids(in.vertex_count, in.every_end_numbered, mesh_.portals.size()));
     for (int c : target_cells_) {
       const auto row = mesh_.portals_of(c);
       if (row.size() == 1) target_entries_.push_back(row[0]);
@@ -539,6 +545,13 @@ SearchPath interval_search(const SearchInput& input, QueryStats& stats) {
   // A zero-length turn keeps its root, a meeting may be at a root.
   out.drop_repeated_bends(input.tol, input.goal);
   return out;
+}
+
+void prepare_interval_search(const geometry::ConvexMesh& mesh, std::size_t vertex_count, bool every_end_numbered) {
+  const std::size_t ids = root_ids(vertex_count, every_end_numbered, mesh.portals.size());
+  workspace(0).begin(ids);
+  workspace(1).begin(ids);
+  portal_index().begin(mesh.portals.size());
 }
 
 }  // namespace cellfly::core::global::detail

@@ -34,4 +34,9 @@ struct SearchInput {
 
 SearchPath interval_search(const SearchInput& input, QueryStats& stats);
 
+/// Sets up the calling thread's search storage for searches over `mesh` (with the vertex_count
+/// and every_end_numbered of their SearchInput), which the first search would otherwise touch
+/// for the first time.
+void prepare_interval_search(const geometry::ConvexMesh& mesh, std::size_t vertex_count, bool every_end_numbered);
+
 }  // namespace cellfly::core::global::detail

@@ -222,35 +222,38 @@ TEST(GlobalNetwork, ManyQueriesOnOneNetwork) {
 }
 
 // The ring round a hole (GoesAroundAHole's hand length) queried from other threads, with and
-// without their storage set up first: the same answer, bit for bit, as on the building thread.
+// without their storage set up first, by either search: the same answer, bit for bit, as on
+// the building thread.
 TEST(GlobalNetwork, QueriesFromOtherThreadsAgree) {
   std::vector<Disk> ring;
   for (int k = 0; k < 6; ++k) {
     const double a = k * std::numbers::pi / 3.0;
     ring.push_back({{1.8 * std::cos(a), 1.8 * std::sin(a)}, 1.0});
   }
-  GlobalOptions corners;
-  corners.search = GlobalOptions::Search::Corners;
-  corners.landmarks_from_corners = 0;
-  const GlobalNetwork net(ring, {}, corners);
-  ASSERT_TRUE(net.uses_corner_graph());
-  const Vec2 s(-1.8, 0.0);
-  const Vec2 t(1.8, 0.0);
-  const PlanResult here = net.query(s, t);
-  const double rho = 0.9 * std::sqrt(3.0) - std::sqrt(0.19);
-  const Vec2 c150(-rho * std::sqrt(3.0) / 2.0, rho / 2.0);
-  EXPECT_NEAR(here.length, 2.0 * (s - c150).norm() + 2.0 * rho, 1e-12);
-  for (const bool prepared : {false, true}) {
-    PlanResult there;
-    std::thread worker([&] {
-      if (prepared) net.prepare_thread();
-      there = net.query(s, t);
-    });
-    worker.join();
-    EXPECT_EQ(there.length, here.length) << "prepared " << prepared;
-    EXPECT_EQ(there.sequence, here.sequence);
-    ASSERT_EQ(there.waypoints.size(), here.waypoints.size());
-    for (std::size_t i = 0; i < here.waypoints.size(); ++i) EXPECT_EQ(there.waypoints[i], here.waypoints[i]);
+  for (const auto search : {GlobalOptions::Search::Corners, GlobalOptions::Search::Intervals}) {
+    GlobalOptions options;
+    options.search = search;
+    options.landmarks_from_corners = 0;
+    const GlobalNetwork net(ring, {}, options);
+    ASSERT_EQ(net.uses_corner_graph(), search == GlobalOptions::Search::Corners);
+    const Vec2 s(-1.8, 0.0);
+    const Vec2 t(1.8, 0.0);
+    const PlanResult here = net.query(s, t);
+    const double rho = 0.9 * std::sqrt(3.0) - std::sqrt(0.19);
+    const Vec2 c150(-rho * std::sqrt(3.0) / 2.0, rho / 2.0);
+    EXPECT_NEAR(here.length, 2.0 * (s - c150).norm() + 2.0 * rho, 1e-12);
+    for (const bool prepared : {false, true}) {
+      PlanResult there;
+      std::thread worker([&] {
+        if (prepared) net.prepare_thread();
+        there = net.query(s, t);
+      });
+      worker.join();
+      EXPECT_EQ(there.length, here.length) << "prepared " << prepared;
+      EXPECT_EQ(there.sequence, here.sequence);
+      ASSERT_EQ(there.waypoints.size(), here.waypoints.size());
+      for (std::size_t i = 0; i < here.waypoints.size(); ++i) EXPECT_EQ(there.waypoints[i], here.waypoints[i]);
+    }
   }
 }
 

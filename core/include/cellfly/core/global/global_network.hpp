@@ -85,9 +85,10 @@ class GlobalNetwork {
   /// pairs get the status AssociationGraph::feasibility would give.
   [[nodiscard]] PlanResult query(const Vec2& start, const Vec2& goal, QueryStats* stats = nullptr) const;
 
-  /// Sets up the calling thread's search storage, which its first query would otherwise touch
-  /// for the first time (about 13 MB on hex1000 at L = 100,000: as long as a whole query). The
-  /// constructor does so for its own thread; threads that share a network may call it first.
+  /// Sets up the calling thread's search storage (the corner search's or the interval
+  /// search's), which its first query would otherwise touch for the first time (about 13 MB on
+  /// hex1000 at L = 100,000: as long as a whole query). The constructor does so for its own
+  /// thread; threads that share a network may call it first.
   void prepare_thread() const;
   /// The power cells whose closure contains p (empty when p is not covered).
   [[nodiscard]] std::vector<int> cells_at(const Vec2& p) const;
