@@ -196,23 +196,22 @@ namespace {
 // triangulation `Regular` or, for equal radii, `Delaunay`.
 template <class Triangulation>
 void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
-  using Regular = Triangulation;  // the code reads the same for both
-  const Regular* const kind = nullptr;
+  const Triangulation* const kind = nullptr;
   std::vector<std::pair<decltype(site_of(disks.front(), kind)), int>> sites;
   sites.reserve(disks.size());
   for (std::size_t i = 0; i < disks.size(); ++i) {
     if (out.representative[i] != static_cast<int>(i)) continue;
     sites.emplace_back(site_of(disks[i], kind), static_cast<int>(i));
   }
-  Regular rt;
+  Triangulation rt;
   rt.insert(sites.begin(), sites.end());
-  auto disk_of = [&](typename Regular::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
+  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
 
   // Power vertices, once per face.
   std::vector<EdgeEnd> face_end;
   if (rt.dimension() == 2) {
     face_end.reserve(rt.number_of_faces());
-    for (typename Regular::Face_handle f : rt.finite_face_handles()) {
+    for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
       f->info().index = static_cast<int>(face_end.size());
       EdgeEnd e;
       e.bounded = true;
@@ -222,20 +221,20 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       face_end.push_back(e);
     }
   }
-  auto end_of = [&](typename Regular::Face_handle f) {
+  auto end_of = [&](typename Triangulation::Face_handle f) {
     return rt.is_infinite(f) ? EdgeEnd{} : face_end[static_cast<std::size_t>(f->info().index)];
   };
 
   // Edges in a canonical order and direction (lower station first). CGAL reports each edge
   // from the face of lower address, so its own order and direction depend on the memory
   // layout, and with them the portals' numbering and the last bits of their ends.
-  auto stations_of = [](const typename Regular::Edge& e) {
-    return std::make_pair(e.first->vertex(Regular::ccw(e.second))->info(), e.first->vertex(Regular::cw(e.second))->info());
+  auto stations_of = [](const typename Triangulation::Edge& e) {
+    return std::make_pair(e.first->vertex(Triangulation::ccw(e.second))->info(), e.first->vertex(Triangulation::cw(e.second))->info());
   };
   // Each pair of stations has at most one edge: sort by the pair, read once per edge.
-  std::vector<std::pair<std::uint64_t, typename Regular::Edge>> keyed;
+  std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>> keyed;
   keyed.reserve(3 * sites.size());
-  for (const typename Regular::Edge& e : rt.finite_edges()) {
+  for (const typename Triangulation::Edge& e : rt.finite_edges()) {
     const auto [a, b] = stations_of(e);
     keyed.emplace_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
                            static_cast<std::uint32_t>(std::max(a, b)),
@@ -244,7 +243,7 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   reserve_in_huge_pages(out.portals, 3 * sites.size());
   for (const auto& [key, e] : keyed) {
-    const typename Regular::Face_handle f = e.first;
+    const typename Triangulation::Face_handle f = e.first;
     const int i = e.second;
     auto [a, b] = stations_of(e);
     EdgeEnd left_end;
@@ -263,7 +262,7 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
     out.portals.push_back(p);
     if (rt.dimension() == 2) {
       f->info().portal[static_cast<std::size_t>(i)] = index;
-      const typename Regular::Face_handle g = f->neighbor(i);
+      const typename Triangulation::Face_handle g = f->neighbor(i);
       g->info().portal[static_cast<std::size_t>(g->index(f))] = index;
     }
   }
@@ -274,10 +273,10 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   gathered.reserve(2 * out.portals.size());
   std::vector<std::pair<int, int>> row_of(disks.size(), {0, 0});  // cell -> (first in gathered, count)
   if (rt.dimension() == 2) {
-    for (typename Regular::Vertex_handle v : rt.finite_vertex_handles()) {
+    for (typename Triangulation::Vertex_handle v : rt.finite_vertex_handles()) {
       const auto first = static_cast<int>(gathered.size());
-      typename Regular::Edge_circulator ec = rt.incident_edges(v);
-      const typename Regular::Edge_circulator done = ec;
+      typename Triangulation::Edge_circulator ec = rt.incident_edges(v);
+      const typename Triangulation::Edge_circulator done = ec;
       do {
         if (rt.is_infinite(*ec)) continue;
         const int k = ec->first->info().portal[static_cast<std::size_t>(ec->second)];
@@ -305,15 +304,15 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
 
   // A cell without portals is either the whole disk (its centre beats every neighbour) or
   // empty (the disk is covered by others).
-  for (typename Regular::Vertex_handle v : rt.finite_vertex_handles()) {
+  for (typename Triangulation::Vertex_handle v : rt.finite_vertex_handles()) {
     const auto c = static_cast<std::size_t>(v->info());
     out.has_cell[c] = 1;
     if (row_of[c].second > 0) continue;
     const Disk& d = disks[c];
     bool beats_all = true;
     if (rt.dimension() >= 1) {
-      typename Regular::Vertex_circulator vc = rt.incident_vertices(v);
-      const typename Regular::Vertex_circulator vdone = vc;
+      typename Triangulation::Vertex_circulator vc = rt.incident_vertices(v);
+      const typename Triangulation::Vertex_circulator vdone = vc;
       if (vc != nullptr) {
         do {
           if (rt.is_infinite(vc)) continue;
