@@ -80,6 +80,10 @@ std::string plan_summary(const core::PlanResult& r, const core::Scenario& sc) {
   os << "iterations: " << r.stats.iterations << (r.stats.converged ? "" : " (cap reached, not converged)")
      << "   sequences evaluated: " << r.stats.sequences_evaluated << " (pruned " << r.stats.sequences_pruned
      << ")   wall time: " << std::setprecision(3) << r.stats.wall_time_s * 1e3 << " ms\n";
+  if (r.stats.fallbacks > 0) {
+    os << "fallbacks: " << r.stats.fallbacks
+       << " (an internal check of the method failed; the answer is the exact visibility method's)\n";
+  }
   return os.str();
 }
 

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "cellfly/core/path_result.hpp"
+#include "cellfly/core/visibility/visibility_planner.hpp"
 #include "cellfly/geometry/disjoint_sets.hpp"
 #include "cellfly/geometry/segment_disk.hpp"
 #include "corner_search.hpp"
@@ -48,11 +50,21 @@ std::vector<std::pair<Vec2, Vec2>> mesh_boxes(const geometry::NavigationMesh& na
 }  // namespace
 
 GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, const GlobalOptions& options)
-    : dec_(geometry::decompose_coverage(disks)),
-      power_grid_(disk_boxes(dec_), length_tolerance(disks)),
-      component_(components(dec_)),
-      uav_(uav),
-      tol_(length_tolerance(disks)) {
+    : uav_(uav), tol_(length_tolerance(disks)), disks_(disks) {
+  try {
+    build(options);
+  } catch (const std::invalid_argument&) {
+    throw;  // bad input, not an inconsistency
+  } catch (const std::logic_error& e) {
+    degenerate_reason_ = e.what();
+    if (degenerate_reason_.empty()) degenerate_reason_ = "inconsistent decomposition";
+  }
+}
+
+void GlobalNetwork::build(const GlobalOptions& options) {
+  dec_ = geometry::decompose_coverage(disks_);
+  power_grid_ = BoxGrid(disk_boxes(dec_), tol_);
+  component_ = components(dec_);
   if (options.search != GlobalOptions::Search::Intervals) {
     geometry::CornerGraphOptions graph;
     if (options.search == GlobalOptions::Search::Corners) graph.max_steps_per_corner = std::numeric_limits<double>::infinity();
@@ -176,10 +188,53 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
   QueryStats local;
   QueryStats& st = stats ? *stats : local;
   st = {};
-  auto finish = [&](PlanResult r) {
-    r.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return r;
-  };
+  PlanResult result;
+  if (degenerate()) {
+    result = fallback_query(start, goal);
+  } else {
+    try {
+      result = exact_query(start, goal, st);
+      if (result.feasible() && !legs_in_their_disks(result)) result = fallback_query(start, goal);
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::logic_error&) {
+      result = fallback_query(start, goal);
+    }
+  }
+  result.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+PlanResult GlobalNetwork::fallback_query(const Vec2& start, const Vec2& goal) const {
+  Scenario scenario;
+  scenario.stations.reserve(disks_.size());
+  for (std::size_t i = 0; i < disks_.size(); ++i) {
+    scenario.stations.push_back({"g" + std::to_string(i), disks_[i].center, disks_[i].radius});
+  }
+  scenario.start = start;
+  scenario.goal = goal;
+  scenario.uav = uav_;
+  visibility::VisibilityPlanner planner;
+  PlanResult result = planner.plan(scenario);
+  result.method = "global";
+  result.stats = {};
+  result.stats.fallbacks = 1;
+  return result;
+}
+
+bool GlobalNetwork::legs_in_their_disks(const PlanResult& result) const {
+  if (result.waypoints.size() != result.sequence.size() + 1) return false;
+  for (std::size_t k = 0; k < result.sequence.size(); ++k) {
+    const auto station = static_cast<std::size_t>(result.sequence[k]);
+    if (station >= disks_.size()) return false;
+    const Disk& d = disks_[station];
+    if (!d.contains(result.waypoints[k]) || !d.contains(result.waypoints[k + 1])) return false;
+  }
+  return true;
+}
+
+PlanResult GlobalNetwork::exact_query(const Vec2& start, const Vec2& goal, QueryStats& st) const {
+  auto finish = [](PlanResult r) { return r; };
   const std::vector<int> start_cells = cells_at(start);
   if (start_cells.empty()) return finish(infeasible_result(PlanStatus::StartUncovered, "global"));
   const std::vector<int> goal_cells = cells_at(goal);
@@ -251,6 +306,7 @@ CornerQueryScratch& corner_query_scratch() {
 }  // namespace
 
 void GlobalNetwork::prepare_thread() const {
+  if (degenerate()) return;
   (void)mark_allowed({}, {});  // sizes the component marks
   if (!corners_) {
     detail::prepare_interval_search(search_mesh_.mesh, nav_.vertices.size(), every_end_numbered_);

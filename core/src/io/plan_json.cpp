@@ -37,6 +37,7 @@ nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
   out["converged"] = r.stats.converged;
   out["sequences_evaluated"] = r.stats.sequences_evaluated;
   out["sequences_pruned"] = r.stats.sequences_pruned;
+  out["fallbacks"] = r.stats.fallbacks;
   out["wall_time_s"] = r.stats.wall_time_s;
   return out;
 }

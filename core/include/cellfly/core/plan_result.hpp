@@ -36,6 +36,11 @@ struct PlanStats {
   long sequences_evaluated = 0;  ///< complete sequences whose handovers were optimised
   long sequences_pruned = 0;     ///< partial sequences dropped by the bound
   bool converged = true;         ///< false when an iteration cap stopped the best sequence
+  /// Answers that came from the slower exact `visibility` method because an internal
+  /// consistency check of the method failed (`global`: a decomposition that could not be built,
+  /// a search that lost a path, a path that failed the coverage check). 0 on every input the
+  /// tests know; counted so that a user sees it.
+  long fallbacks = 0;
   double wall_time_s = 0.0;
 };
 

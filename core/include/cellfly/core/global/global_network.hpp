@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -83,7 +84,13 @@ class GlobalNetwork {
   /// Shortest start -> goal path: length, waypoints (start, every portal crossing, goal),
   /// nearest-GBS (least power) association sequence and its handover points. Infeasible
   /// pairs get the status AssociationGraph::feasibility would give.
+  /// Every answer's path is checked leg by leg against its serving disks; where that check or
+  /// another internal consistency check fails (or the network could not be built), the answer
+  /// is the exact `visibility` method's, counted in `stats.fallbacks`.
   [[nodiscard]] PlanResult query(const Vec2& start, const Vec2& goal, QueryStats* stats = nullptr) const;
+  /// Whether the network could not be built (queries then all fall back to `visibility`), and why.
+  [[nodiscard]] bool degenerate() const { return !degenerate_reason_.empty(); }
+  [[nodiscard]] const std::string& degenerate_reason() const { return degenerate_reason_; }
 
   /// Sets up the calling thread's search storage (the corner search's or the interval
   /// search's), which its first query would otherwise touch for the first time (about 13 MB on
@@ -122,6 +129,14 @@ class GlobalNetwork {
   UavParams uav_;
   double tol_ = 0.0;  // length tolerance of the predicates, metres
   bool every_end_numbered_ = false;  // every search-mesh portal end has a corner id
+  std::vector<Disk> disks_;          // as given, for the fallback
+  std::string degenerate_reason_;    // non-empty when the build failed a consistency check
+
+  void build(const GlobalOptions& options);
+  [[nodiscard]] PlanResult exact_query(const Vec2& start, const Vec2& goal, QueryStats& stats) const;
+  [[nodiscard]] PlanResult fallback_query(const Vec2& start, const Vec2& goal) const;
+  // Whether every leg of a planned path lies in its serving disk (within the slack).
+  [[nodiscard]] bool legs_in_their_disks(const PlanResult& result) const;
 
   // The search mesh's cells holding p (merged from the navigation mesh's).
   [[nodiscard]] std::vector<int> search_cells_at(const Vec2& p) const;
