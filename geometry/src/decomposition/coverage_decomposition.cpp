@@ -5,6 +5,9 @@
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/FPU.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Mpzf.h>
 #include <CGAL/Regular_triangulation_2.h>
 #include <CGAL/Regular_triangulation_face_base_2.h>
 #include <CGAL/Regular_triangulation_vertex_base_2.h>
@@ -20,9 +23,11 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "cellfly/geometry/circle_intersection.hpp"
+#include "cellfly/geometry/disjoint_sets.hpp"
 #include "cellfly/geometry/huge_pages.hpp"
 
 namespace cellfly::geometry {
@@ -125,12 +130,45 @@ Vec2 power_vertex(const Disk& a, const Disk& b, const Disk& c) {
   return a.center + y;
 }
 
+// 4 |power of the power vertex of (a, b, c)|^2-scaled: |N|^2 - 4 ra^2 det^2, whose sign is
+// that of the power (N = 2 det (vertex - a)); a polynomial in the input doubles.
+template <class NT>
+NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c) {
+  const NT ux = NT(b.center.x()) - NT(a.center.x());
+  const NT uy = NT(b.center.y()) - NT(a.center.y());
+  const NT vx = NT(c.center.x()) - NT(a.center.x());
+  const NT vy = NT(c.center.y()) - NT(a.center.y());
+  const NT ra2 = NT(a.radius) * NT(a.radius);
+  const NT alpha = ux * ux + uy * uy + ra2 - NT(b.radius) * NT(b.radius);
+  const NT beta = vx * vx + vy * vy + ra2 - NT(c.radius) * NT(c.radius);
+  const NT det = ux * vy - uy * vx;
+  const NT nx = alpha * vy - beta * uy;
+  const NT ny = beta * ux - alpha * vx;
+  return nx * nx + ny * ny - NT(4) * ra2 * det * det;
+}
+
+// The exact side of the power vertex of three disks: -1 inside them, 0 on their three circles
+// (a point they all pass through), +1 outside. Intervals first, exact (Mpzf) where they cannot
+// decide.
+int power_vertex_side(const Disk& a, const Disk& b, const Disk& c) {
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const CGAL::Interval_nt_advanced v = scaled_vertex_power<CGAL::Interval_nt_advanced>(a, b, c);
+    if (v.inf() > 0.0) return 1;
+    if (v.sup() < 0.0) return -1;
+  }
+  const CGAL::Mpzf v = scaled_vertex_power<CGAL::Mpzf>(a, b, c);
+  return CGAL::sign(v);
+}
+
 // One end of a power edge: none (the edge is unbounded that way), or a power vertex inside
-// the disks, or one outside them. The decision is made once per face, so the three portals
-// meeting at a power vertex agree on it.
+// the disks, on their circles (a corner where three or more circles meet), or outside them.
+// The decision is exact and made once per class of faces with the same power vertex, so every
+// portal meeting at a power vertex agrees on it and on its coordinates.
 struct EdgeEnd {
   bool bounded = false;
   bool inside = false;
+  bool on = false;
   Vec2 point{0.0, 0.0};
 };
 
@@ -145,19 +183,34 @@ bool make_portal(const std::vector<Disk>& disks, int a, int b, const EdgeEnd& ri
   out.cell_a = a;
   out.cell_b = b;
   if (cs.relation == CircleRelation::ExternalTangent || cs.relation == CircleRelation::InternalTangent) {
-    // Only the touching point (about t = 0 on the axis) can be shared.
+    // Only the touching point (about t = 0 on the axis) can be shared; where a third circle
+    // passes through it, it is that power vertex, whose coordinates the other portals share.
     const RadicalAxis axis(da, db);
-    if (left_end.bounded && axis.param(left_end.point) < -tol) return false;
-    if (right.bounded && axis.param(right.point) > tol) return false;
-    out.end0 = out.end1 = cs.points[0];
+    if (left_end.bounded && !left_end.on && axis.param(left_end.point) < -tol) return false;
+    if (right.bounded && !right.on && axis.param(right.point) > tol) return false;
+    out.end0 = out.end1 = left_end.on ? left_end.point : right.on ? right.point : cs.points[0];
     out.corner0 = out.corner1 = true;
     return true;
   }
   if (cs.relation != CircleRelation::Crossing) return false;
   const RadicalAxis axis(da, db);
-  // Upper (left) end: the power vertex if inside the disks; else the chord's end, provided the
-  // edge reaches the chord from above (the vertex lies beyond it, t > 0).
-  if (!left_end.bounded || (!left_end.inside && axis.param(left_end.point) > 0.0)) {
+  // A power vertex on the circles is one of the two crossing points: the edge ends there. An
+  // edge that meets the lens only at such a corner still joins the two cells there, as a
+  // tangency does: a portal of one point, so that cells which touch only at a point where three
+  // or more circles meet stay connected.
+  auto point_portal = [&](const Vec2& at) {
+    out.end0 = out.end1 = at;
+    out.corner0 = out.corner1 = true;
+    return true;
+  };
+  if (left_end.on && axis.param(left_end.point) < 0.0) return point_portal(left_end.point);
+  if (right.on && axis.param(right.point) > 0.0) return point_portal(right.point);
+  // Upper (left) end: the power vertex if inside the disks (or on them); else the chord's end,
+  // provided the edge reaches the chord from above (the vertex lies beyond it, t > 0).
+  if (left_end.on) {
+    out.end1 = left_end.point;
+    out.corner1 = true;
+  } else if (!left_end.bounded || (!left_end.inside && axis.param(left_end.point) > 0.0)) {
     out.end1 = cs.points[0];
     out.corner1 = true;
   } else if (left_end.inside) {
@@ -166,7 +219,10 @@ bool make_portal(const std::vector<Disk>& disks, int a, int b, const EdgeEnd& ri
   } else {
     return false;
   }
-  if (!right.bounded || (!right.inside && axis.param(right.point) < 0.0)) {
+  if (right.on) {
+    out.end0 = right.point;
+    out.corner0 = true;
+  } else if (!right.bounded || (!right.inside && axis.param(right.point) < 0.0)) {
     out.end0 = cs.points[1];
     out.corner0 = true;
   } else if (right.inside) {
@@ -192,6 +248,34 @@ std::size_t CoverageDecomposition::memory_bytes() const {
 
 namespace {
 
+// Whether disk a lies in disk b (|ca - cb| + ra <= rb), exactly: intervals, then Mpzf.
+bool disk_inside(const Disk& a, const Disk& b) {
+  if (a.radius > b.radius) return false;
+  auto gap = [&](auto zero) {
+    using NT = decltype(zero);
+    const NT dx = NT(a.center.x()) - NT(b.center.x());
+    const NT dy = NT(a.center.y()) - NT(b.center.y());
+    const NT dr = NT(b.radius) - NT(a.radius);
+    return dr * dr - dx * dx - dy * dy;  // >= 0 when inside (dr >= 0 above)
+  };
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const CGAL::Interval_nt_advanced v = gap(CGAL::Interval_nt_advanced(0));
+    if (v.inf() >= 0.0) return true;
+    if (v.sup() < 0.0) return false;
+  }
+  return CGAL::sign(gap(CGAL::Mpzf(0))) >= 0;
+}
+
+// Whether site p lies on the power circle of face f (the two faces then share their power
+// vertex): exact, CGAL's predicates.
+bool on_power_circle(const Regular& rt, Regular::Face_handle f, const Regular::Weighted_point& p) {
+  return rt.power_test(f, p) == CGAL::ON_ORIENTED_BOUNDARY;
+}
+bool on_power_circle(const Delaunay& dt, Delaunay::Face_handle f, const Delaunay::Point& p) {
+  return dt.side_of_oriented_circle(f, p) == CGAL::ON_ORIENTED_BOUNDARY;
+}
+
 // The portals, rows and cells of `out` (whose disks and representatives are set) from the
 // triangulation `Regular` or, for equal radii, `Delaunay`.
 template <class Triangulation>
@@ -206,23 +290,65 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   Triangulation rt;
   rt.insert(sites.begin(), sites.end());
   auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
+  // A disk inside a neighbour's (touching it or not) adds nothing to the coverage, but a cell
+  // of it that only touches its neighbours (internal tangency: a single point) would split
+  // the cells around it: it is left out, its neighbour standing for it.
+  if (rt.dimension() >= 1 && !std::is_same_v<Triangulation, Delaunay>) {
+    std::vector<std::pair<typename Triangulation::Vertex_handle, int>> inside;
+    for (typename Triangulation::Vertex_handle v : rt.finite_vertex_handles()) {
+      typename Triangulation::Vertex_circulator vc = rt.incident_vertices(v);
+      const typename Triangulation::Vertex_circulator done = vc;
+      if (vc == nullptr) continue;
+      do {
+        if (!rt.is_infinite(vc) && disk_inside(disk_of(v), disk_of(vc))) {
+          inside.emplace_back(v, vc->info());
+          break;
+        }
+      } while (++vc != done);
+    }
+    for (const auto& [v, container] : inside) {
+      out.representative[static_cast<std::size_t>(v->info())] = container;
+      rt.remove(v);
+    }
+  }
 
-  // Power vertices, once per face.
+  // Power vertices, once per class of faces with the same power vertex (four or more sites on
+  // one power circle: CGAL's exact predicate), each classified exactly.
   std::vector<EdgeEnd> face_end;
+  std::vector<int> face_class;
   if (rt.dimension() == 2) {
     face_end.reserve(rt.number_of_faces());
     for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
       f->info().index = static_cast<int>(face_end.size());
-      EdgeEnd e;
+      face_end.emplace_back();
+    }
+    DisjointSets same_vertex(face_end.size());
+    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
+      const typename Triangulation::Face_handle f = e.first;
+      const typename Triangulation::Face_handle g = f->neighbor(e.second);
+      if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
+      const auto& opposite = g->vertex(g->index(f))->point();
+      if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
+    }
+    face_class.resize(face_end.size());
+    for (std::size_t k = 0; k < face_end.size(); ++k) face_class[k] = same_vertex.find(static_cast<int>(k));
+    for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
+      const auto k = static_cast<std::size_t>(f->info().index);
+      if (face_class[k] != static_cast<int>(k)) continue;
+      EdgeEnd& e = face_end[k];
       e.bounded = true;
       const Disk& a = disk_of(f->vertex(0));
-      e.point = power_vertex(a, disk_of(f->vertex(1)), disk_of(f->vertex(2)));
-      e.inside = (e.point - a.center).squaredNorm() - a.radius * a.radius < 0.0;
-      face_end.push_back(e);
+      const Disk& b = disk_of(f->vertex(1));
+      const Disk& c = disk_of(f->vertex(2));
+      e.point = power_vertex(a, b, c);
+      const int side = power_vertex_side(a, b, c);
+      e.inside = side < 0;
+      e.on = side == 0;
     }
   }
   auto end_of = [&](typename Triangulation::Face_handle f) {
-    return rt.is_infinite(f) ? EdgeEnd{} : face_end[static_cast<std::size_t>(f->info().index)];
+    return rt.is_infinite(f) ? EdgeEnd{}
+                             : face_end[static_cast<std::size_t>(face_class[static_cast<std::size_t>(f->info().index)])];
   };
 
   // Edges in a canonical order and direction (lower station first). CGAL reports each edge

@@ -1,0 +1,249 @@
+#pragma once
+
+// Seeded scenarios whose geometry is degenerate on purpose, with every coordinate and radius
+// exactly representable (small integers times a power of two, plus an integer offset), so that
+// tangencies, common points and coincidences hold exactly in the input and not only up to
+// rounding: tangent chains, a disk inside another touching it, several circles through one
+// point (Pythagorean triples), duplicates, circles through another's centre, collinear
+// centres, square and rhombic packings of exactly touching disks, 1 m disks next to 100 km
+// disks, start and goal on a boundary or at a tangency point, and offsets up to 1e6 m.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cellfly/core/scenario.hpp"
+
+namespace cellfly::testing {
+
+/// One generated case: the scenario and the family it was drawn from.
+struct DegenerateCase {
+  std::string family;
+  core::Scenario scenario;
+};
+
+namespace detail {
+
+// Primitive Pythagorean triples a^2 + b^2 = c^2.
+inline constexpr std::array<std::array<int, 3>, 16> kTriples{{{3, 4, 5},
+                                                               {5, 12, 13},
+                                                               {8, 15, 17},
+                                                               {7, 24, 25},
+                                                               {20, 21, 29},
+                                                               {12, 35, 37},
+                                                               {9, 40, 41},
+                                                               {28, 45, 53},
+                                                               {11, 60, 61},
+                                                               {33, 56, 65},
+                                                               {16, 63, 65},
+                                                               {48, 55, 73},
+                                                               {13, 84, 85},
+                                                               {36, 77, 85},
+                                                               {39, 80, 89},
+                                                               {65, 72, 97}}};
+
+class DegenerateBuilder {
+ public:
+  explicit DegenerateBuilder(std::uint64_t seed) : rng_(seed) {}
+
+  int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
+  bool coin() { return pick(0, 1) == 1; }
+
+  // A vector (a, b) of length c from a triple, in one of its 8 orientations, times k.
+  core::Vec2 triple_vector(int t, double k, double* length) {
+    const auto& tr = kTriples[static_cast<std::size_t>(t)];
+    double a = tr[0];
+    double b = tr[1];
+    if (coin()) std::swap(a, b);
+    if (coin()) a = -a;
+    if (coin()) b = -b;
+    *length = tr[2] * k;
+    return {a * k, b * k};
+  }
+
+  void add(std::vector<core::Station>& out, core::Vec2 centre, double radius) {
+    out.push_back({"g" + std::to_string(out.size()), centre, radius});
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+}  // namespace detail
+
+/// The case of index `index` of the families, reproducible from (seed, index).
+inline DegenerateCase degenerate_case(std::uint64_t seed, int index) {
+  detail::DegenerateBuilder b(seed * 1000003ULL + static_cast<std::uint64_t>(index));
+  using core::Vec2;
+  DegenerateCase out;
+  std::vector<core::Station>& st = out.scenario.stations;
+  // A scale that is a power of two keeps every product exact.
+  const double unit = std::ldexp(1.0, b.pick(-2, 6));
+  std::vector<Vec2> specials;  // candidate start/goal points: boundary and tangency points
+  const int family = index % 11;
+  switch (family) {
+    case 0: {  // a tangent chain along a line with a triple's direction
+      out.family = "tangent-chain";
+      double len = 0.0;
+      const Vec2 step = b.triple_vector(b.pick(0, 15), unit, &len);
+      const int n = b.pick(2, 6);
+      Vec2 c(0.0, 0.0);
+      for (int i = 0; i < n; ++i) {
+        b.add(st, c, 0.5 * len);
+        if (i + 1 < n) specials.push_back(c + 0.5 * step);
+        c += step;
+      }
+      if (b.coin()) b.add(st, Vec2(step.x(), step.y()) * 0.5 + Vec2(-step.y(), step.x()) * 0.5, 0.5 * len);
+      break;
+    }
+    case 1: {  // a disk inside another touching it, with a third externally tangent there
+      out.family = "inner-tangent";
+      const double r = unit * b.pick(3, 8);
+      const double s = unit * b.pick(1, static_cast<int>(r / unit) - 1);
+      b.add(st, Vec2(0.0, 0.0), r);
+      b.add(st, Vec2(r - s, 0.0), s);
+      const double t = unit * b.pick(1, 6);
+      b.add(st, Vec2(r + t, 0.0), t);
+      specials.push_back(Vec2(r, 0.0));
+      if (b.coin()) b.add(st, Vec2(r + 2.0 * t + unit * b.pick(1, 4), 0.0), unit * b.pick(1, 4) + t);
+      break;
+    }
+    case 2:
+    case 3: {  // 3-8 circles through one point
+      out.family = "common-point";
+      const int n = b.pick(3, 8);
+      for (int i = 0; i < n; ++i) {
+        double len = 0.0;
+        const Vec2 c = b.triple_vector(b.pick(0, 15), unit * b.pick(1, 3), &len);
+        b.add(st, c, len);
+        specials.push_back(2.0 * c);
+      }
+      specials.push_back(Vec2(0.0, 0.0));
+      break;
+    }
+    case 4: {  // duplicates and circles through another's centre
+      out.family = "duplicates";
+      double len = 0.0;
+      const Vec2 c = b.triple_vector(b.pick(0, 15), unit, &len);
+      b.add(st, Vec2(0.0, 0.0), len);
+      b.add(st, Vec2(0.0, 0.0), len);
+      b.add(st, c, len);  // through the first centre
+      if (b.coin()) b.add(st, c, len);
+      b.add(st, 2.0 * c, len);
+      specials.push_back(c);
+      specials.push_back(Vec2(0.0, 0.0));
+      break;
+    }
+    case 5: {  // collinear centres, overlapping, tangent and nested along the x axis
+      out.family = "collinear";
+      const int n = b.pick(3, 7);
+      double x = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double r = unit * b.pick(1, 6);
+        b.add(st, Vec2(x + r, 0.0), r);
+        specials.push_back(Vec2(x, 0.0));
+        x += r * (b.coin() ? 2.0 : 1.0);
+      }
+      break;
+    }
+    case 6: {  // a square grid of exactly touching disks
+      out.family = "square-grid";
+      const double r = unit * b.pick(1, 5);
+      const int nx = b.pick(2, 5);
+      const int ny = b.pick(1, 4);
+      for (int i = 0; i < nx; ++i) {
+        for (int j = 0; j < ny; ++j) {
+          if (b.pick(0, 9) == 0) continue;
+          b.add(st, Vec2(2.0 * r * i, 2.0 * r * j), r);
+          specials.push_back(Vec2(2.0 * r * i + r, 2.0 * r * j));
+        }
+      }
+      if (st.empty()) b.add(st, Vec2(0.0, 0.0), r);
+      break;
+    }
+    case 7: {  // a rhombic packing: neighbours along both basis vectors touch exactly
+      out.family = "rhombic-packing";
+      double len = 0.0;
+      const Vec2 e2 = b.triple_vector(b.pick(0, 15), unit, &len);
+      const Vec2 a1(len, 0.0);
+      const int n1 = b.pick(2, 4);
+      const int n2 = b.pick(2, 3);
+      for (int i = 0; i < n1; ++i) {
+        for (int j = 0; j < n2; ++j) {
+          b.add(st, a1 * i + e2 * j, 0.5 * len);
+          specials.push_back(a1 * i + e2 * j + 0.5 * a1);
+          specials.push_back(a1 * i + e2 * j + 0.5 * e2);
+        }
+      }
+      break;
+    }
+    case 8: {  // disks of 1 m next to disks of 100 km, touching
+      out.family = "mixed-scale";
+      const double big = 100000.0;
+      b.add(st, Vec2(0.0, 0.0), big);
+      const int n = b.pick(1, 4);
+      double x = big;
+      for (int i = 0; i < n; ++i) {
+        const double r = b.pick(1, 2);
+        b.add(st, Vec2(x + r * (b.coin() ? 1.0 : 0.5), 0.0), r);
+        specials.push_back(Vec2(x, 0.0));
+        x += r;
+      }
+      specials.push_back(Vec2(big, 0.0));
+      specials.push_back(Vec2(big - 0.5, 0.0));
+      break;
+    }
+    case 9: {  // three circles through one point, the shape (one small, two large)
+      out.family = "three-through-point";
+      for (int i = 0; i < 3; ++i) {
+        double len = 0.0;
+        const Vec2 c = b.triple_vector(b.pick(0, 15), unit * b.pick(1, 8), &len);
+        b.add(st, c, len);
+        specials.push_back(2.0 * c);
+      }
+      specials.push_back(Vec2(0.0, 0.0));
+      break;
+    }
+    default: {  // two tangent disks and a third through the tangency point
+      out.family = "tangent-plus-through";
+      double len = 0.0;
+      const Vec2 c = b.triple_vector(b.pick(0, 15), unit, &len);
+      b.add(st, -1.0 * c, len);
+      b.add(st, c, len);
+      double len2 = 0.0;
+      const Vec2 c2 = b.triple_vector(b.pick(0, 15), unit, &len2);
+      b.add(st, c2, len2);
+      specials.push_back(Vec2(0.0, 0.0));
+      specials.push_back(2.0 * c);
+      specials.push_back(-2.0 * c);
+      break;
+    }
+  }
+  // Start and goal: a boundary or tangency point, a centre, or a point between.
+  auto endpoint = [&]() -> Vec2 {
+    const int kind = b.pick(0, 2);
+    if (kind == 0 && !specials.empty()) return specials[static_cast<std::size_t>(b.pick(0, static_cast<int>(specials.size()) - 1))];
+    const core::Station& s = st[static_cast<std::size_t>(b.pick(0, static_cast<int>(st.size()) - 1))];
+    if (kind == 1) return s.position;
+    return s.position + Vec2(0.5 * s.radius * (b.pick(0, 2) - 1), 0.25 * s.radius * (b.pick(0, 2) - 1));
+  };
+  Vec2 start = endpoint();
+  Vec2 goal = endpoint();
+  for (int tries = 0; tries < 4 && start == goal; ++tries) goal = endpoint();
+  // Offsets by integers up to 1e6 m keep everything exact (all values are multiples of 2^-2
+  // below 2^21, far inside the 53 bits).
+  const int shift = b.pick(0, 3);
+  const Vec2 offset = shift == 0 ? Vec2(0.0, 0.0)
+                                 : Vec2(b.pick(-1000, 1000) * (shift == 3 ? 1000.0 : 1.0),
+                                        b.pick(-1000, 1000) * (shift == 3 ? 1000.0 : 1.0));
+  for (core::Station& s : st) s.position += offset;
+  out.scenario.start = start + offset;
+  out.scenario.goal = goal + offset;
+  out.scenario.name = out.family + "-" + std::to_string(index);
+  return out;
+}
+
+}  // namespace cellfly::testing
