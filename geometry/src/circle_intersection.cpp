@@ -5,6 +5,38 @@
 
 namespace cellfly::geometry {
 
+namespace {
+
+// A double-double number hi + lo (error-free transformations), enough to take the difference
+// of two nearly equal squares without the cancellation of plain doubles.
+struct Wide {
+  double hi = 0.0;
+  double lo = 0.0;
+};
+
+Wide two_sum(double a, double b) {
+  const double s = a + b;
+  const double bb = s - a;
+  return {s, (a - (s - bb)) + (b - bb)};
+}
+
+Wide add(const Wide& x, const Wide& y) {
+  const Wide s = two_sum(x.hi, y.hi);
+  return two_sum(s.hi, s.lo + x.lo + y.lo);
+}
+
+Wide negate(const Wide& x) { return {-x.hi, -x.lo}; }
+
+Wide square(const Wide& x) {
+  const double p = x.hi * x.hi;
+  const double e = std::fma(x.hi, x.hi, -p);
+  return two_sum(p, e + 2.0 * x.hi * x.lo);
+}
+
+double value(const Wide& x) { return x.hi + x.lo; }
+
+}  // namespace
+
 CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
   CircleIntersection out;
   const Vec2 delta = b.center - a.center;
@@ -25,14 +57,27 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
     out.relation = CircleRelation::Nested;
     return out;
   }
+  // (ra + rb)^2 - d^2 and d^2 - (ra - rb)^2, each nearly exact (the centre differences and the
+  // radii sums in double-double): their signs tell crossing from tangent, and their product is
+  // 4 d^2 h^2 (Heron), so a lens thinner than the tolerance keeps its true half-height h.
+  const Wide dx = two_sum(b.center.x(), -a.center.x());
+  const Wide dy = two_sum(b.center.y(), -a.center.y());
+  const Wide d2 = add(square(dx), square(dy));
+  const double outer = value(add(square(two_sum(ra, rb)), negate(d2)));
+  const double inner = value(add(d2, negate(square(two_sum(ra, -rb)))));
   const Vec2 dir = delta / d;
-  if (d >= ra + rb - tol) {
+  const double scale = std::max({std::abs(a.center.x()), std::abs(a.center.y()), std::abs(b.center.x()),
+                                 std::abs(b.center.y()), ra, rb});
+  const double h = outer > 0.0 && inner > 0.0 ? std::sqrt(outer * inner) / (2.0 * d) : 0.0;
+  // A lens whose two corners round to nearly the same double is taken as its touching point.
+  const bool resolvable = h > 16.0 * 0x1p-52 * scale;
+  if (!resolvable && outer <= inner) {
     out.relation = CircleRelation::ExternalTangent;
     out.count = 1;
     out.points[0] = a.center + dir * (ra + 0.5 * (d - ra - rb));
     return out;
   }
-  if (d <= std::abs(ra - rb) + tol) {
+  if (!resolvable) {
     out.relation = CircleRelation::InternalTangent;
     out.count = 1;
     // The touching point lies beyond the smaller disk, on the side away from the larger centre.
@@ -41,7 +86,6 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
     return out;
   }
   const double x = (d * d + ra * ra - rb * rb) / (2.0 * d);
-  const double h = std::sqrt(std::max(0.0, ra * ra - x * x));
   const Vec2 foot = a.center + dir * x;
   const Vec2 left(-dir.y(), dir.x());
   out.relation = CircleRelation::Crossing;
