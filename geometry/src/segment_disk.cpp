@@ -5,35 +5,44 @@
 
 namespace cellfly::geometry {
 
+LineCrossing line_crossing(const Vec2& m, const Vec2& f, double f_squared, double radius) {
+  // Through the closest approach: the half-chord comes from r^2 - |foot|^2, both of the
+  // circle's size, where b^2 - a c would cancel terms of the size of |m|^2 (a 1 m disk seen
+  // from 100 km away kept only 6 of its digits that way).
+  LineCrossing out;
+  out.closest = -m.dot(f) / f_squared;
+  const Vec2 foot = m + out.closest * f;
+  out.foot_squared = foot.squaredNorm();
+  const double w = (radius - foot.norm()) * (radius + foot.norm());
+  if (w < 0.0) return out;
+  out.meets = true;
+  const double half = std::sqrt(w / f_squared);
+  out.lo = out.closest - half;
+  out.hi = out.closest + half;
+  return out;
+}
+
 std::optional<Interval> segment_disk_interval(const Vec2& p, const Vec2& q, const Disk& d) {
   // Crossings are computed on the true circle, so constructed points lie on it; the
   // tolerance only decides whether a segment that misses by a hair still touches.
   const Vec2 f = q - p;
   const Vec2 m = p - d.center;
   const double a = f.squaredNorm();
-  const double c = m.squaredNorm() - d.radius * d.radius;
   const double r_tol = d.radius + slack(d.radius);
   if (a <= 1e-300) {
     if (m.squaredNorm() <= r_tol * r_tol) return Interval{0.0, 1.0};
     return std::nullopt;
   }
-  const double b = m.dot(f);  // half of the usual linear coefficient
-  const double disc = b * b - a * c;
   double s1;
   double s2;
-  if (disc >= 0.0) {
-    const double root = std::sqrt(disc);
-    // Numerically stable pair of roots of a s^2 + 2 b s + c = 0.
-    const double k = b >= 0.0 ? -b - root : -b + root;
-    s1 = k / a;
-    s2 = k != 0.0 ? c / k : 0.0;
-    if (s1 > s2) std::swap(s1, s2);
+  const LineCrossing cross = line_crossing(m, f, a, d.radius);
+  if (cross.meets) {
+    s1 = cross.lo;
+    s2 = cross.hi;
   } else {
     // The line misses the circle; it touches within tolerance when its closest approach does.
-    const double closest = -b / a;
-    const Vec2 foot = m + closest * f;
-    if (foot.squaredNorm() > r_tol * r_tol) return std::nullopt;
-    s1 = s2 = closest;
+    if (cross.foot_squared > r_tol * r_tol) return std::nullopt;
+    s1 = s2 = cross.closest;
   }
   Interval out{std::max(0.0, s1), std::min(1.0, s2)};
   if (out.empty()) {
@@ -54,15 +63,9 @@ std::optional<Interval> segment_disk_interval_strict(const Vec2& p, const Vec2& 
     if (c <= 0.0) return Interval{0.0, 1.0};
     return std::nullopt;
   }
-  const double b = m.dot(f);
-  const double disc = b * b - a * c;
-  if (disc < 0.0) return std::nullopt;
-  const double root = std::sqrt(disc);
-  const double k = b >= 0.0 ? -b - root : -b + root;
-  double s1 = k / a;
-  double s2 = k != 0.0 ? c / k : 0.0;
-  if (s1 > s2) std::swap(s1, s2);
-  const Interval out{std::max(0.0, s1), std::min(1.0, s2)};
+  const LineCrossing cross = line_crossing(m, f, a, d.radius);
+  if (!cross.meets) return std::nullopt;
+  const Interval out{std::max(0.0, cross.lo), std::min(1.0, cross.hi)};
   if (out.empty()) return std::nullopt;
   return out;
 }

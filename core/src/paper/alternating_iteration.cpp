@@ -7,6 +7,7 @@
 
 #include "cellfly/core/path_result.hpp"
 #include "cellfly/geometry/prepared_lens.hpp"
+#include "cellfly/geometry/segment_disk.hpp"
 
 namespace cellfly::core::paper {
 
@@ -32,15 +33,11 @@ std::optional<Chord> chord_in_lens(const PreparedLens& prepared, const Vec2& p, 
   if (a2 <= 1e-300) return Chord{0.0, 0.0};
   const geometry::Disk& da = prepared.lens.a;
   const geometry::Disk& db = prepared.lens.b;
-  const Vec2 ma = p - da.center;
-  const double ba = ma.dot(f);
-  const double disc_a = ba * ba - a2 * (ma.squaredNorm() - da.radius * da.radius);
-  const Vec2 mb = p - db.center;
-  const double bb = mb.dot(f);
-  const double disc_b = bb * bb - a2 * (mb.squaredNorm() - db.radius * db.radius);
-  if (disc_a < 0.0 || disc_b < 0.0) return std::nullopt;
-  const double exit_a = std::min(1.0, (-ba + std::sqrt(disc_a)) / a2);
-  const double entry_b = std::max(0.0, (-bb - std::sqrt(disc_b)) / a2);
+  const geometry::LineCrossing in_a = geometry::line_crossing(p - da.center, f, a2, da.radius);
+  const geometry::LineCrossing in_b = geometry::line_crossing(p - db.center, f, a2, db.radius);
+  if (!in_a.meets || !in_b.meets) return std::nullopt;
+  const double exit_a = std::min(1.0, in_a.hi);
+  const double entry_b = std::max(0.0, in_b.lo);
   if (entry_b > exit_a) return std::nullopt;
   return Chord{entry_b, exit_a};
 }

@@ -20,6 +20,18 @@ std::optional<Interval> segment_disk_interval(const Vec2& p, const Vec2& q, cons
 /// Points constructed from it lie on or inside the circle up to rounding, not up to the slack.
 std::optional<Interval> segment_disk_interval_strict(const Vec2& p, const Vec2& q, const Disk& d);
 
+/// Where the line m + s f (m relative to a circle's centre, f_squared = |f|^2 > 0) crosses the
+/// circle of the given radius: s in [lo, hi] when it meets it; `closest` is the parameter of
+/// its closest approach and `foot_squared` that approach's squared distance from the centre.
+struct LineCrossing {
+  bool meets = false;
+  double lo = 0.0;
+  double hi = 0.0;
+  double closest = 0.0;
+  double foot_squared = 0.0;
+};
+LineCrossing line_crossing(const Vec2& m, const Vec2& f, double f_squared, double radius);
+
 /// Distance from point x to the segment pq.
 double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q);
 
