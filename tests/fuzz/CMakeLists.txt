@@ -21,3 +21,4 @@ endfunction()
 
 cellfly_fuzz_target(fuzz_scenario_loader)
 cellfly_fuzz_target(fuzz_paper_planner)
+cellfly_fuzz_target(fuzz_global_planner)
