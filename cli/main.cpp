@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cellfly::cli::add_campaign_command(app);
   cellfly::cli::add_reproduce_command(app);
   cellfly::cli::add_generate_command(app);
+  cellfly::cli::add_check_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -26,7 +26,8 @@ std::string default_label(const PlanResult& r) {
 
 }  // namespace
 
-std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, const std::string& title) {
+std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, const std::string& title,
+                     const std::vector<std::vector<Vec2>>& highlights) {
   Vec2 lo = sc.start.cwiseMin(sc.goal);
   Vec2 hi = sc.start.cwiseMax(sc.goal);
   for (const Station& s : sc.stations) {
@@ -45,6 +46,9 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
     if (!many) svg.text(s.position, s.id, std::string(kFont) + "font-size=\"11\" fill=\"#1b4f8a\"", {5, -5});
   }
 
+  for (const std::vector<Vec2>& h : highlights) {
+    svg.polyline(h, "stroke=\"#ff00ff\" stroke-opacity=\"0.6\" stroke-width=\"9\" stroke-linecap=\"round\" stroke-linejoin=\"round\"");
+  }
   for (std::size_t i = 0; i < plans.size(); ++i) {
     const PlanResult& r = *plans[i].plan;
     const std::string colour = plans[i].colour.empty() ? kPalette[i % kPalette.size()] : plans[i].colour;
