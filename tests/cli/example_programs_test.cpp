@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -32,6 +33,19 @@ TEST(ExamplePrograms, CertifyPlanAroundAHole) {
   EXPECT_NEAR(planner, optimum, 1e-9 * optimum);
   EXPECT_NE(r.output.find("certificates (optimum) pass"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("verdict                certified-optimal-for-sequence"), std::string::npos) << r.output;
+}
+
+// check_path on the ring: its path runs start, ring4 ... ring0 (centres on the circle of radius
+// 1000 at 45 degree steps), goal, so it is four chords of 2000 sin(22.5 deg) = 765.367 m, each
+// inside two overlapping disks (765 < 2 R): feasible, 3061.467 m, longer than the optimum.
+TEST(ExamplePrograms, CheckPathOnTheRing) {
+  const std::string exe = std::string(CELLFLY_BINARY_DIR) + "/examples/check_path";
+  const auto r = run_command(quoted(exe));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("feasible (exact): yes"), std::string::npos) << r.output;
+  const double length = reported(r.output, "length:");
+  EXPECT_NEAR(length, 4.0 * 2000.0 * std::sin(M_PI / 8.0), 1e-3);
+  EXPECT_GT(reported(r.output, "gap"), 0.0);
 }
 
 TEST(ExamplePrograms, CertifyPlanRejectsAMissingFile) {

@@ -1,4 +1,5 @@
-// The only translation unit that includes CGAL. Every quantity is written once, generic in the
+// The certificates' translation unit that includes CGAL (exact_coverage.cpp and
+// length_bounds.cpp, beside it, are the others). Every quantity is written once, generic in the
 // number type NT, and evaluated first with CGAL's interval arithmetic (rounding towards +inf
 // under Protect_FPU_rounding). Where an interval comparison cannot decide a branch, both
 // branches are evaluated and their hull kept, so the interval pass encloses the exact value and
