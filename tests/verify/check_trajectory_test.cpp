@@ -129,6 +129,22 @@ TEST(CheckTrajectory, WarningsForOtherEndPointsAndFastTimes) {
   EXPECT_NEAR(c.optimum->length, 1000.0, 1e-9);  // between the path's own ends
 }
 
+// A 20 km segment tangent to a disk of radius 0.5 m at its midpoint (0, 0.5): that one point is
+// covered, so the uncovered part is two stretches of 10 km, not one; the segment is 4e4 times
+// the radius long, so the candidates are queried piece by piece.
+TEST(CheckTrajectory, LongSegmentTangentToASmallDisk) {
+  const core::Scenario sc = make_scenario({{0, 0}}, 0.5, {0, 0}, {0.25, 0});
+  const TrajectoryCheck c = check_trajectory(sc, {{{-1e4, 0.5}, {1e4, 0.5}}, {}, {}});
+  EXPECT_FALSE(c.feasible);
+  ASSERT_EQ(c.uncovered.size(), 2u);
+  EXPECT_NEAR(c.uncovered[0].length, 1e4, 1e-6);
+  EXPECT_NEAR(c.uncovered[0].to.x(), 0.0, 1e-6);
+  EXPECT_NEAR(c.uncovered[1].from.x(), 0.0, 1e-6);
+  EXPECT_NEAR(c.uncovered_length, 2e4, 1e-6);
+  EXPECT_FALSE(c.optimum.has_value());  // the start is not covered
+  EXPECT_EQ(c.optimum_status, "start-uncovered");
+}
+
 TEST(CheckTrajectory, MalformedTrajectoriesThrow) {
   const core::Scenario sc = detour_scenario();
   EXPECT_THROW(check_trajectory(sc, {{{0, 0}}, {}, {}}), std::invalid_argument);

@@ -112,13 +112,38 @@ void validate(const core::Scenario& sc, const Trajectory& t) {
   }
 }
 
+// Every disk that meets pq, and some more: the enlarged disks' index queried on pieces of pq
+// no longer than 1e4 times the least radius. Enlarged by delta >= 1 mm + 1e-6 R, a disk that
+// touches pq holds a chord of it of half-length >= sqrt(2 R delta) >= 1.4e-3 R, while the double
+// query's chord ends err by about eps |m|^2 / (chord) with |m| <= piece + R <= 1.0001e4 R: under
+// 1e-5 R, so the query cannot lose it (docs/verification.md section 10).
+std::vector<int> candidate_disks(const PreparedNetwork& net, const Vec2& p, const Vec2& q) {
+  const double length = (q - p).norm();
+  if (!(length > net.max_query_length())) return net.candidates().disks_meeting_segment(p, q);
+  const auto pieces = static_cast<std::size_t>(std::ceil(length / net.max_query_length()));
+  std::vector<int> out;
+  Vec2 a = p;
+  for (std::size_t i = 1; i <= pieces; ++i) {
+    const Vec2 b = i == pieces ? q : Vec2(p + (static_cast<double>(i) / static_cast<double>(pieces)) * (q - p));
+    for (int k : net.candidates().disks_meeting_segment(a, b)) out.push_back(k);
+    a = b;
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 }  // namespace
 
 PreparedNetwork::PreparedNetwork(const core::Scenario& scenario)
     : disks_(scenario.disks()),
       index_(disks_),
       candidates_(enlarged(disks_)),
-      network_(std::make_unique<core::global::GlobalNetwork>(scenario)) {}
+      network_(std::make_unique<core::global::GlobalNetwork>(scenario)) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Disk& d : disks_) least = std::min(least, d.radius);
+  max_query_length_ = 1e4 * least;
+}
 
 TrajectoryCheck check_trajectory(const core::Scenario& scenario, const Trajectory& trajectory) {
   validate(scenario, trajectory);
@@ -149,7 +174,7 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
     const Vec2 p = w[i];
     const Vec2 q = w[i + 1];
     const Vec2 d = q - p;
-    std::vector<int> cand = net.candidates().disks_meeting_segment(p, q);
+    std::vector<int> cand = candidate_disks(net, p, q);
     if (cand.empty() && !disks.empty()) {
       // No disk meets pq: any disk bounds the violation, a near one well. Cross-shaped probes
       // about the midpoint, doubling in size, find one (whole network scanned as a last resort).

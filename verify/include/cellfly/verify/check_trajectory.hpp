@@ -25,8 +25,9 @@ struct Trajectory {
 /// What check_trajectory reads of a network, built once for many checks: the stations' disks
 /// in a DiskIndex, a second index of the disks enlarged by 1 mm + 1e-6 R for the candidates of
 /// the exact test (so that the double-precision query, whose tolerance is about 1e-9 m, cannot
-/// miss a disk that truly touches a segment), and the `global` method's GlobalNetwork for the
-/// optimum.
+/// miss a disk that truly touches a segment: queried on pieces of at most 1e4 times the least
+/// radius, its rounding stays far below the enlargement), and the `global` method's
+/// GlobalNetwork for the optimum.
 class PreparedNetwork {
  public:
   explicit PreparedNetwork(const core::Scenario& scenario);
@@ -34,12 +35,15 @@ class PreparedNetwork {
   [[nodiscard]] const geometry::DiskIndex& index() const { return index_; }
   [[nodiscard]] const geometry::DiskIndex& candidates() const { return candidates_; }
   [[nodiscard]] const core::global::GlobalNetwork& network() const { return *network_; }
+  /// Longer segments are queried for candidates piece by piece (1e4 times the least radius).
+  [[nodiscard]] double max_query_length() const { return max_query_length_; }
 
  private:
   std::vector<core::Disk> disks_;
   geometry::DiskIndex index_;
   geometry::DiskIndex candidates_;
   std::unique_ptr<core::global::GlobalNetwork> network_;
+  double max_query_length_ = 0.0;
 };
 
 /// A maximal stretch of the path outside the coverage, merged across waypoints.
