@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/run_command.hpp"
+#include "support/xml_check.hpp"
 
 namespace cellfly::test {
 namespace {
@@ -46,6 +47,10 @@ TEST(CheckCommand, StraightLineLeavesTheCoverage) {
   EXPECT_TRUE(doc["sequence_optimum"].is_null());
   const std::string svg = read_file(dir.path() / "c.svg");
   EXPECT_NE(svg.find("#ff00ff"), std::string::npos);  // the uncovered stretch is highlighted
+  const auto xml = cellfly::testing::check_xml(svg);
+  EXPECT_TRUE(xml.problem.empty()) << xml.problem;
+  EXPECT_GE(xml.count.at("circle"), 3);          // the three disks (and station dots)
+  EXPECT_GE(xml.count.at("polyline"), 3);        // the path, its uncovered stretch, the optimum
   EXPECT_NE(r.err.find("feasible (exact): no"), std::string::npos);
 }
 
