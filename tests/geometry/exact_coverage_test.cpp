@@ -118,6 +118,27 @@ TEST(ExactCoverage, SideGrazesByOneUlpEitherWay) {
   EXPECT_FALSE(exact_segment_coverage({0.0, std::ldexp(1.0, -25)}, {2.0, std::ldexp(1.0, -25)}, overlapping).covered);
 }
 
+// The chord (-3, 4) -> (3, 4) of the circle of radius 5 has both ends on it: covered. One ulp
+// further out (y = 4 + 2^-50) both ends are outside and only the middle is covered: two
+// pieces, closed at the segment's ends; one ulp further in it is covered.
+TEST(ExactCoverage, ChordMovedByOneUlpEitherWay) {
+  const std::vector<Disk> disks{{{0.0, 0.0}, 5.0}};
+  EXPECT_TRUE(exact_segment_coverage({-3.0, 4.0}, {3.0, 4.0}, disks).covered);
+  const double in = std::nextafter(4.0, 0.0);
+  EXPECT_TRUE(exact_segment_coverage({-3.0, in}, {3.0, in}, disks).covered);
+  const double out = std::nextafter(4.0, 5.0);
+  const SegmentCoverage c = exact_segment_coverage({-3.0, out}, {3.0, out}, disks);
+  EXPECT_FALSE(c.covered);
+  ASSERT_EQ(c.uncovered.size(), 2u);
+  EXPECT_TRUE(c.uncovered[0].lo_closed);
+  EXPECT_FALSE(c.uncovered[0].hi_closed);
+  EXPECT_FALSE(c.uncovered[1].lo_closed);
+  EXPECT_TRUE(c.uncovered[1].hi_closed);
+  // x^2 <= 25 - (4 + e)^2 = 9 - 8e - e^2: the ends are uncovered over about 4e/3 each.
+  EXPECT_LT(c.uncovered_length, 1e-14);
+  EXPECT_GT(c.uncovered_length, 0.0);
+}
+
 TEST(ExactCoverage, ZeroLengthSegmentAndNoDisks) {
   const std::vector<Disk> disks{kUnit};
   EXPECT_TRUE(exact_segment_coverage({1.0, 0.0}, {1.0, 0.0}, disks).covered);
