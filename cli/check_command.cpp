@@ -114,7 +114,12 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
   os << "min margin: " << c.min_margin_m << " m (approximate)   legs: " << c.legs.size() << "   handovers: " << c.handovers.size()
      << "\n";
   if (c.optimum) {
-    os << "optimum (global): " << c.optimum->length << " m   gap: " << (c.gap ? *c.gap : 0.0) << "\n";
+    os << "optimum (global): " << c.optimum->length << " m   gap: ";
+    if (c.gap) {
+      os << *c.gap << "\n";
+    } else {
+      os << "- (zero-length optimum)\n";
+    }
   } else {
     os << "optimum: none (" << c.optimum_status << ")\n";
   }
