@@ -1,6 +1,11 @@
 #include "cellfly/core/path_result.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "cellfly/core/sequence_problem.hpp"
+#include "cellfly/geometry/exact_coverage.hpp"
+#include "cellfly/geometry/lens.hpp"
 
 namespace cellfly::core {
 
@@ -23,13 +28,57 @@ void fill_path(PlanResult& result, const Scenario& scenario, const std::vector<i
   result.status = PlanStatus::Planned;
   result.sequence = sequence;
   result.waypoints = points;
-  result.length = polyline_length(points);
+  if (!scenario.stations.empty()) (void)nudge_into_serving_disks(result.waypoints, sequence, scenario.disks());
+  result.length = polyline_length(result.waypoints);
   result.time = result.length / scenario.uav.speed;
   result.handovers.clear();
-  const std::vector<HandoverKind> kinds = classify_handovers(points);
+  const std::vector<HandoverKind> kinds = classify_handovers(result.waypoints);
   for (std::size_t n = 0; n + 1 < sequence.size() && n < kinds.size(); ++n) {
-    result.handovers.push_back({points[n + 1], sequence[n], sequence[n + 1], kinds[n]});
+    result.handovers.push_back({result.waypoints[n + 1], sequence[n], sequence[n + 1], kinds[n]});
   }
+}
+
+int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& sequence,
+                             const std::vector<Disk>& disks) {
+  int stuck = 0;
+  for (std::size_t n = 1; n + 1 < points.size() && n < sequence.size(); ++n) {
+    const Disk& a = disks[static_cast<std::size_t>(sequence[n - 1])];
+    const Disk& b = disks[static_cast<std::size_t>(sequence[n])];
+    Vec2& u = points[n];
+    auto inside_both = [&](const Vec2& p) {
+      return geometry::in_closed_disk_exactly(p, a) && geometry::in_closed_disk_exactly(p, b);
+    };
+    if (inside_both(u)) continue;
+    // Alternating radial pulls into whichever disk excludes it (convex sets: the pulls converge
+    // on the intersection), to a margin inside the circle of one ulp of the coordinates,
+    // doubled each round.
+    Vec2 pulled = u;
+    const double ulp = std::ldexp(std::max({std::abs(u.x()), std::abs(u.y()), a.radius, b.radius}), -52);
+    for (int round = 0; round < 16 && !inside_both(pulled); ++round) {
+      for (const Disk* d : {&a, &b}) {
+        if (geometry::in_closed_disk_exactly(pulled, *d)) continue;
+        const Vec2 offset = pulled - d->center;
+        const double want = std::max(0.0, d->radius - std::ldexp(ulp, round));
+        pulled = d->center + offset * (want / offset.norm());
+      }
+    }
+    if (inside_both(pulled) && (pulled - u).norm() <= 1e-9 * std::max(a.radius, b.radius)) {
+      u = pulled;
+      continue;
+    }
+    const geometry::Lens::CentreLineEnds ends = geometry::Lens{a, b}.centre_line_ends(Vec2(1.0, 0.0));
+    const Vec2 target = 0.5 * (ends.on_a + ends.on_b);
+    bool placed = false;
+    for (int k = -52; k <= -16 && !placed; ++k) {
+      const Vec2 moved = u + std::ldexp(1.0, k) * (target - u);
+      if (inside_both(moved)) {
+        u = moved;
+        placed = true;
+      }
+    }
+    stuck += placed ? 0 : 1;
+  }
+  return stuck;
 }
 
 PlanResult infeasible_result(PlanStatus status, const std::string& method) {

@@ -74,15 +74,23 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
   if (!resolvable && outer <= inner) {
     out.relation = CircleRelation::ExternalTangent;
     out.count = 1;
-    out.points[0] = a.center + dir * (ra + 0.5 * (d - ra - rb));
+    // The point dividing the centres in the ratio ra : rb (the touching point; within a gap,
+    // a point of the gap): one rounding per coordinate, none where the point is a double.
+    out.points[0] = (rb * a.center + ra * b.center) / (ra + rb);
     return out;
   }
   if (!resolvable) {
     out.relation = CircleRelation::InternalTangent;
     out.count = 1;
-    // The touching point lies beyond the smaller disk, on the side away from the larger centre.
-    out.points[0] = ra >= rb ? a.center + dir * (0.5 * (ra + d + rb))
-                             : a.center + dir * (0.5 * (d - rb - ra));
+    // The touching point lies beyond the smaller disk, on the side away from the larger centre:
+    // the external division of the centres in the ratio of the radii (as a double where it is
+    // one); for radii within the tolerance of each other, the old construction along dir.
+    const double dr = ra - rb;
+    if (std::abs(dr) > tol) {
+      out.points[0] = (ra * b.center - rb * a.center) / dr;
+    } else {
+      out.points[0] = ra >= rb ? a.center + dir * (0.5 * (ra + d + rb)) : a.center + dir * (0.5 * (d - rb - ra));
+    }
     return out;
   }
   const double x = (d * d + ra * ra - rb * rb) / (2.0 * d);

@@ -17,6 +17,16 @@ std::vector<HandoverKind> classify_handovers(const std::vector<Vec2>& points);
 void fill_path(PlanResult& result, const Scenario& scenario, const std::vector<int>& sequence,
                const std::vector<Vec2>& points);
 
+/// Moves each handover point u_n (n = 1..N-1) that lies outside one of its two serving disks
+/// (stations sequence[n-1] and sequence[n], indexed into `disks`), as decided exactly on its
+/// doubles: first by radial pulls into each disk in turn to a margin of a few ulps, else by the
+/// least of the steps 2^-52, 2^-51, ... 2^-16 of the way toward the middle of the disks' common
+/// stretch of the centre line that puts it in both (a thin lens's corner is a sharp wedge).
+/// Start and goal stay as given. Returns how many points no such move places (two disks
+/// tangent at a point that is not a double): those keep their place, a few ulps outside.
+int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& sequence,
+                             const std::vector<Disk>& disks);
+
 /// A PlanResult for an infeasible scenario.
 PlanResult infeasible_result(PlanStatus status, const std::string& method);
 
