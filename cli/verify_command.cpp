@@ -25,11 +25,23 @@ void run_verify(const VerifyArgs& a) {
   const core::paper::SequenceSearchOptions search = core::paper_search_options(o);
   verify::VerifyOptions options;
   options.max_sequences = a.sequences;
-  const verify::VerificationReport report = verify::verify_scenario(sc, search, options);
+  verify::VerificationReport report;
+  if (a.plan.method == "paper") {
+    report = verify::verify_scenario(sc, search, options);
+  } else {
+    // Another method: verify its own sequence and path, or refuse before reporting anything.
+    const std::unique_ptr<core::Planner> planner = core::make_planner(a.plan.method, o);
+    const core::PlanResult plan = planner->plan(sc);
+    if (plan.feasible() && !verify::verifiable(plan)) {
+      throw UsageError("verify --method " + a.plan.method + ": its path is not one handover point per region of a "
+                       "station sequence, so it cannot be verified");
+    }
+    report = verify::verify_plan(sc, plan, options);
+  }
   std::ostream& human = a.json == "-" ? std::cerr : std::cout;
-  human << verify::report_table(report, sc);
+  human << verify::report_table(report, sc, options);
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&report.plan, "", ""}}, sc.name));
-  if (!a.json.empty()) write_json(a.json, verify::report_to_json(report, sc));
+  if (!a.json.empty()) write_json(a.json, verify::report_to_json(report, sc, options));
 }
 
 }  // namespace
@@ -37,8 +49,9 @@ void run_verify(const VerifyArgs& a) {
 void add_verify_command(CLI::App& app) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "verify", "plan with the paper method, then check each candidate sequence against exact solvers, "
-                "dual bounds and exact certificates");
+      "verify", "plan (paper method by default: every candidate sequence; --method M: M's own sequence), then "
+                "bracket each sequence's optimum with rigorous dual bounds, decide feasibility exactly and run "
+                "numerical checks (solvers, Proposition 1, KKT)");
   cmd->add_option("scenario", args->scenario, "scenario JSON file")->required();
   cmd->add_option("--json", args->json, "write the report as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario and the planner's trajectory to FILE");

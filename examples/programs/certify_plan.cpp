@@ -23,8 +23,9 @@ int main(int argc, char** argv) {
     const cellfly::verify::SequenceVerification& chosen = report.sequences.front();
     const cellfly::core::PlanResult optimum = cellfly::core::visibility::VisibilityPlanner().plan(scenario);
     std::printf("planner length         %.9f m\n", chosen.planner_length);
-    std::printf("sequence optimum       %.9f m\n", chosen.optimum);
-    std::printf("proved lower bound     %.9f m\n", chosen.lower_bound);
+    std::printf("sequence optimum       %.9f m (reference solver, numerical)\n", chosen.optimum);
+    std::printf("proved lower bound     %.9f m (directed rounding)\n", chosen.lower_bound);
+    std::printf("proved upper bound     %.9f m (the path's length rounded up)\n", chosen.upper_bound);
     std::printf("certified gap          %.3e m (%.3e relative)\n", chosen.certified_gap, chosen.relative_gap);
     std::printf("certificates (optimum) %s\n", chosen.optimum_certificate.pass() ? "pass" : "fail");
     std::printf("optimum over all paths %.9f m\n", optimum.length);

@@ -31,7 +31,7 @@ TEST(ExamplePrograms, CertifyPlanAroundAHole) {
   EXPECT_LE(bound, planner);
   EXPECT_NEAR(planner, optimum, 1e-9 * optimum);
   EXPECT_NE(r.output.find("certificates (optimum) pass"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("verdict                certified-optimal-for-sequence"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("verdict                optimal-for-sequence"), std::string::npos) << r.output;
 }
 
 TEST(ExamplePrograms, CertifyPlanRejectsAMissingFile) {

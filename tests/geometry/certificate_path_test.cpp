@@ -96,6 +96,26 @@ TEST(PathCertificate, HandoverOnTheStartIsPinned) {
   EXPECT_EQ(c.points[0].group_first, 0);
 }
 
+// The optimum of the hand case three-disks-zero-leg (tests/verify/hand_cases.hpp): u_1 = u_2 =
+// (0, 0.5), the lowest point of the middle disk, on its circle only. Point by point, as the
+// paper states it, Proposition 1 holds (each point is in line with its coincident neighbour);
+// taken as one point between s and t the run is neither collinear nor at a corner, so the
+// proposition does not locate the bend. KKT does.
+TEST(PathCertificate, CoincidentRunHoldsProposition1WithoutLocatingItsBend) {
+  const std::vector<Disk> disks{{{-1.0, 0.0}, 1.2}, {{0.0, 1.5}, 1.0}, {{1.0, 0.0}, 1.2}};
+  const std::vector<Vec2> points{{-2.0, 0.0}, {0.0, 0.5}, {0.0, 0.5}, {2.0, 0.0}};
+  const PathCertificate c = certify_path(points.front(), points.back(), disks, points);
+  EXPECT_TRUE(c.pass()) << describe_failures(c);
+  for (const HandoverPointCertificate& p : c.points) {
+    EXPECT_TRUE(p.proposition1.pass);
+    EXPECT_TRUE(p.proposition1.coincident);
+    EXPECT_FALSE(p.proposition1.locates_bend);
+  }
+  EXPECT_FALSE(c.proposition1_bend.pass);
+  EXPECT_EQ(c.proposition1_bend.failures, 2);
+  EXPECT_TRUE(c.kkt.pass);
+}
+
 TEST(PathCertificate, PointMovedOffTheCorner) {
   HandPath p = testing::l_chain();
   p.points[2] = {1.01, 0.8};  // inside lens 2, 0.01 from its corner

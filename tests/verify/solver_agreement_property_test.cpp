@@ -34,14 +34,15 @@ std::string describe(const std::vector<int>& sequence, std::uint64_t seed, std::
 // On seeded random instances and random feasible sequences of their association graph:
 // Ipopt and NLopt (SLSQP) agree on the optimum of P3(B) to 1e-7 relative; the dual bound at
 // Ipopt's answer is <= Ipopt's length <= the alternating iteration's length; every exact
-// certificate passes on Ipopt's path. Four shards of 75 cases (seeds of their own), so that
+// certificate passes on Ipopt's path, Proposition 1 included (point by point, as the paper
+// states it). Four shards of 75 cases (seeds of their own), so that
 // ctest runs them side by side: under the sanitizers one shard takes about half a minute.
 class SolverAgreementProperty : public ::testing::TestWithParam<int> {};
 
 TEST_P(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences) {
   constexpr int kCases = 75;
   int checked = 0;
-  int single_arc_touches = 0;  // paths whose only Proposition 1 failures are merged runs
+  int bend_not_located = 0;  // optima with a run of coincident points whose bend Proposition 1 does not locate
   double worst_difference = 0.0;
   check_seeded(
       [&] {
@@ -101,26 +102,25 @@ TEST_P(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences
 
         const geometry::PathCertificate c =
             geometry::certify_path(problem.start, problem.goal, problem.disks, ipopt.points);
-        const bool others = c.endpoints && c.handover_regions.pass && c.inside.pass && c.kkt.pass;
-        if (!others) RC_FAIL(where + ": " + geometry::describe_failures(c));
-        // Proposition 1 is the paper's claim for optima whose legs do not vanish. Where a run of
-        // handover points coincides, the optimum may touch one circle only (the hand case
-        // three-disks-zero-leg, docs/verification.md): there the KKT certificate, which has
-        // passed, is the one that applies.
-        bool touch = false;
+        if (!c.pass()) RC_FAIL(where + ": " + geometry::describe_failures(c));
+        // Proposition 1 holds at every point of an optimum. Where a run of handover points
+        // coincides it holds trivially (a coincident neighbour is in line), and the optimum may
+        // touch one circle only (the hand case three-disks-zero-leg, docs/verification.md): the
+        // proposition then does not locate the bend, which KKT (passed above) does pin down.
+        bool unlocated = false;
         for (const geometry::HandoverPointCertificate& p : c.points) {
-          if (p.proposition1.pass) continue;
-          if (p.group_first == p.group_last) RC_FAIL(where + ": " + geometry::describe_failures(c));
-          touch = true;
+          if (p.proposition1.locates_bend) continue;
+          if (!p.proposition1.coincident) RC_FAIL(where + ": a single point whose bend is not located");
+          unlocated = true;
         }
-        single_arc_touches += touch ? 1 : 0;
+        bend_not_located += unlocated ? 1 : 0;
         ++checked;
       },
       20261213 + static_cast<std::uint64_t>(GetParam()), kCases);
   EXPECT_GE(checked, kCases * 5 / 6);
-  // Most sequences have no vanished leg: the exception must stay one.
-  EXPECT_LT(single_arc_touches, checked / 2);
-  ::testing::Test::RecordProperty("paths_with_single_arc_touch", single_arc_touches);
+  // Most sequences have no vanished leg: such optima must stay the exception.
+  EXPECT_LT(bend_not_located, checked / 2);
+  ::testing::Test::RecordProperty("optima_where_proposition1_does_not_locate_the_bend", bend_not_located);
   ::testing::Test::RecordProperty("paths_checked", checked);
   std::ostringstream worst;
   worst << worst_difference;

@@ -28,7 +28,9 @@ TEST(Verifier, OptimalPathIsCertified) {
   EXPECT_LE(v.lower_bound, v.optimum * (1 + 1e-12));
   EXPECT_NEAR(v.lower_bound, 2.0 * std::sqrt(0.73), 1e-9);
   EXPECT_LT(v.certified_gap, 1e-9);
-  EXPECT_EQ(v.verdict, SequenceVerdict::CertifiedOptimal);
+  EXPECT_EQ(v.verdict, SequenceVerdict::OptimalForSequence);
+  EXPECT_TRUE(v.feasible);
+  EXPECT_LE(v.lower_bound, v.upper_bound);
   EXPECT_TRUE(v.planner_certificate.pass());
   EXPECT_TRUE(v.optimum_certificate.pass());
 }
@@ -53,7 +55,7 @@ TEST(Verifier, ScenarioReportStartsWithThePlannersSequence) {
   ASSERT_TRUE(report.plan.feasible());
   ASSERT_FALSE(report.sequences.empty());
   EXPECT_EQ(report.sequences.front().sequence, report.plan.sequence);
-  EXPECT_EQ(report.verdict, "certified-optimal-for-sequence");
+  EXPECT_EQ(report.verdict, "optimal-for-sequence");
   const auto doc = report_to_json(report, sc);
   EXPECT_NEAR(doc["planner_length"].get<double>(), 2.0 * std::sqrt(0.73), 1e-9);
   EXPECT_EQ(doc["sequences"][0]["certificates"]["inside"], "pass");

@@ -6,46 +6,20 @@
 #include <stdexcept>
 
 #include "cellfly/core/sequence_exact/dual_ascent.hpp"
-#include "cellfly/geometry/lens.hpp"
+#include "cellfly/core/sequence_exact/dual_bound.hpp"
 
 namespace cellfly::verify {
 
 namespace {
-
-constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
 
 Vec2 into_unit_ball(const Vec2& v) {
   const double n = v.norm();
   return n > 1.0 ? Vec2(v / n) : v;
 }
 
-// LB evaluated relative to the start: the bound is translation invariant, and small
-// coordinates keep the products accurate far from the origin.
 DualBound evaluate(const SequenceProblem& p, std::vector<Vec2> y) {
-  const std::size_t n_disks = p.disks.size();
   DualBound out;
-  for (Vec2& v : y) v = into_unit_ball(v);
-  const Vec2 goal = p.goal - p.start;
-  double bound = y[n_disks - 1].dot(goal);
-  double magnitude = std::abs(bound);
-  double margin = 0.0;
-  out.minimisers.resize(n_disks - 1);
-  for (std::size_t n = 0; n + 1 < n_disks; ++n) {
-    const geometry::Lens lens{{p.disks[n].center - p.start, p.disks[n].radius},
-                              {p.disks[n + 1].center - p.start, p.disks[n + 1].radius}};
-    const Vec2 c = y[n] - y[n + 1];
-    const Vec2 w = lens.minimise_linear(c);
-    const double term = c.dot(w);
-    bound += term;
-    magnitude += std::abs(term);
-    // A constructed minimiser is off by a few ulps of the coordinates involved.
-    margin += c.norm() * 64.0 * kUnitRoundoff *
-              (w.norm() + lens.a.center.norm() + lens.a.radius + lens.b.center.norm() + lens.b.radius);
-    out.minimisers[n] = w + p.start;
-  }
-  margin += 4.0 * static_cast<double>(n_disks + 1) * kUnitRoundoff * magnitude;
-  out.rounding_margin = margin;
-  out.lower_bound = bound - margin;
+  out.lower_bound = core::sequence_exact::dual_lower_bound(p, y);
   out.initial_bound = out.lower_bound;
   out.y = std::move(y);
   return out;

@@ -1,5 +1,6 @@
 #include "cellfly/verify/report_json.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -37,13 +38,23 @@ const SequenceSolution* find_solver(const SequenceVerification& v, std::string_v
 
 json length_or_null(const SequenceSolution* s) { return s ? json(s->length) : json(nullptr); }
 
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json points_json(const std::vector<Vec2>& points) {
+  json out = json::array();
+  for (const Vec2& p : points) out.push_back({p.x(), p.y()});
+  return out;
+}
+
 }  // namespace
 
-json report_to_json(const VerificationReport& report, const core::Scenario& scenario) {
+json report_to_json(const VerificationReport& report, const core::Scenario& scenario, const VerifyOptions& options) {
+  const geometry::CertificateTolerance& tolerance = options.certificate_tolerance;
   json out;
   out["scenario"] = scenario.name;
   out["feasible"] = report.plan.feasible();
   out["planner_length"] = report.plan.feasible() ? json(report.plan.length) : json(nullptr);
+  out["method"] = report.method;
   out["verdict"] = report.verdict;
   out["plan"] = core::plan_to_json(report.plan, scenario);
   json sequences = json::array();
@@ -71,9 +82,35 @@ json report_to_json(const VerificationReport& report, const core::Scenario& scen
     }
     s["solvers"] = solvers;
     s["solver_spread"] = v.solver_spread;
-    s["lower_bound"] = v.lower_bound;
-    s["certified_gap"] = v.certified_gap;
-    s["relative_gap"] = v.relative_gap;
+    // rigorous: directed rounding
+    s["dual"] = points_json(v.dual);
+    s["lower_bound"] = number_or_null(v.lower_bound);
+    s["upper_bound"] = v.upper_bound;
+    s["certified_gap"] = number_or_null(v.certified_gap);
+    s["relative_gap"] = number_or_null(v.relative_gap);
+    // exact: decided on the doubles, within the certificate tolerance
+    s["feasible"] = v.feasible;
+    s["strictly_inside"] = v.strictly_inside;
+    s["exact"] = {{"feasible", v.feasible},
+                  {"strictly_inside", v.strictly_inside},
+                  {"endpoints", v.planner_certificate.endpoints ? "pass" : "fail"},
+                  {"handover_regions", verdict_word(v.planner_certificate.handover_regions)},
+                  {"inside", verdict_word(v.planner_certificate.inside)},
+                  {"position_tolerance", {{"relative", tolerance.relative}, {"absolute_m", tolerance.absolute}}}};
+    s["rigorous"] = {{"lower_bound", number_or_null(v.lower_bound)},
+                     {"upper_bound", v.upper_bound},
+                     {"certified_gap", number_or_null(v.certified_gap)},
+                     {"relative_gap", number_or_null(v.relative_gap)},
+                     {"optimality_tolerance", options.optimality_tolerance}};
+    // numerical checks with their tolerances: never part of the verdict
+    s["checks"] = {{"proposition1", verdict_word(v.planner_certificate.proposition1)},
+                   {"proposition1_locates_bend", verdict_word(v.planner_certificate.proposition1_bend)},
+                   {"kkt", verdict_word(v.planner_certificate.kkt)},
+                   {"position_tolerance", {{"relative", tolerance.relative}, {"absolute_m", tolerance.absolute}}},
+                   {"direction_tolerance", tolerance.direction},
+                   {"solver_spread", v.solver_spread},
+                   {"solvers_agree", v.solvers_agree},
+                   {"agreement_tolerance", options.agreement_tolerance}};
     s["certificates"] = certificate_json(v.planner_certificate);
     s["optimum_certificates"] = certificate_json(v.optimum_certificate);
     s["verdict"] = std::string(to_string(v.verdict));
@@ -84,31 +121,42 @@ json report_to_json(const VerificationReport& report, const core::Scenario& scen
   return out;
 }
 
-std::string report_table(const VerificationReport& report, const core::Scenario& scenario) {
+std::string report_table(const VerificationReport& report, const core::Scenario& scenario, const VerifyOptions& options) {
   std::ostringstream os;
-  os << "scenario: " << scenario.name << " (" << scenario.stations.size() << " stations)\n";
+  os << "scenario: " << scenario.name << " (" << scenario.stations.size() << " stations), method " << report.method
+     << "\n";
   if (!report.plan.feasible()) {
     os << "infeasible (" << core::to_string(report.plan.status) << "): nothing to verify\n";
     return os.str();
   }
   os << std::fixed << std::setprecision(3);
-  os << "planner length " << report.plan.length << " m; verdict: " << report.verdict << "\n\n";
-  os << std::left << std::setw(4) << "#" << std::setw(14) << "planner" << std::setw(14) << "optimum"
-     << std::setw(14) << "lower bound" << std::setw(12) << "gap (m)" << std::setw(10) << "spread"
-     << std::setw(22) << "certificates" << "verdict\n";
+  os << "path length " << report.plan.length << " m; verdict: " << report.verdict << "\n\n";
+  os << std::left << std::setw(4) << "#" << std::setw(11) << "| exact" << std::setw(44)
+     << "| rigorous (directed rounding)" << std::setw(30) << "| numerical checks" << "| verdict\n";
+  os << std::setw(4) << "" << std::setw(11) << "| feasible" << std::setw(15) << "| lower bound" << std::setw(15)
+     << "upper bound" << std::setw(14) << "gap (m)" << std::setw(14) << "| optimum" << std::setw(10) << "P K"
+     << std::setw(6) << "agree" << "| (from the bracket)\n";
   for (std::size_t i = 0; i < report.sequences.size(); ++i) {
     const SequenceVerification& v = report.sequences[i];
     const geometry::PathCertificate& c = v.planner_certificate;
-    std::string certs = std::string(c.handover_regions.pass ? "R" : "r") + (c.inside.pass ? "I" : "i") +
-                        (c.proposition1.pass ? "P" : "p") + (c.kkt.pass ? "K" : "k");
-    certs += c.pass() ? " (all pass)" : " (failures)";
-    std::ostringstream spread;
-    spread << std::scientific << std::setprecision(1) << v.solver_spread;
-    os << std::setw(4) << i << std::setw(14) << v.planner_length << std::setw(14) << v.optimum << std::setw(14)
-       << v.lower_bound << std::setw(12) << v.certified_gap << std::setw(10) << spread.str() << std::setw(22) << certs
+    std::ostringstream gap;
+    gap << std::scientific << std::setprecision(2) << v.certified_gap;
+    const std::string checks = std::string(c.proposition1.pass ? "pass" : "FAIL") + " " + (c.kkt.pass ? "pass" : "FAIL");
+    os << std::setw(4) << i << "| " << std::setw(9) << (v.feasible ? "yes" : "NO") << "| " << std::setw(13)
+       << v.lower_bound << std::setw(15) << v.upper_bound << std::setw(14) << gap.str() << "| " << std::setw(12)
+       << v.optimum << std::setw(10) << checks << std::setw(6) << (v.solvers_agree ? "yes" : "NO") << "| "
        << to_string(v.verdict) << "\n";
   }
-  os << "\ncertificates: R handover regions, I inside, P Proposition 1, K KKT (lower case: failed)\n";
+  const geometry::CertificateTolerance& t = options.certificate_tolerance;
+  std::ostringstream tol;
+  tol << std::defaultfloat << "relative " << t.relative << " + " << t.absolute << " m";
+  os << "\nexact: feasibility decided exactly on the doubles, positions within " << tol.str() << "\n"
+     << "rigorous: lower bound <= optimum for the sequence <= upper bound (the path's length rounded up);\n"
+     << "  optimal-for-sequence iff feasible and gap <= " << std::defaultfloat << options.optimality_tolerance
+     << " x upper bound\n"
+     << "numerical checks (not proofs): optimum = reference solver's length; P Proposition 1 and K KKT within "
+     << tol.str() << ", directions " << t.direction << "; agree: solvers within " << options.agreement_tolerance
+     << " relative\n";
   return os.str();
 }
 

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "cellfly/core/paper/paper_planner.hpp"
 #include "cellfly/core/path_result.hpp"
 #include "cellfly/core/sequence_exact/dual_bound.hpp"
 #include "cellfly/core/sequence_exact/sequence_exact.hpp"
+#include "cellfly/geometry/dual_bound.hpp"
+#include "cellfly/verify/dual_bound.hpp"
 #include "cellfly/verify/nlp_solvers.hpp"
 
 namespace cellfly::verify {
@@ -45,12 +49,28 @@ std::vector<NamedSolver> default_solvers() {
 
 std::string_view to_string(SequenceVerdict verdict) {
   switch (verdict) {
-    case SequenceVerdict::CertifiedOptimal: return "certified-optimal-for-sequence";
+    case SequenceVerdict::OptimalForSequence: return "optimal-for-sequence";
     case SequenceVerdict::Suboptimal: return "suboptimal";
-    case SequenceVerdict::SolverDisagreement: return "solver-disagreement";
+    case SequenceVerdict::Unproved: return "unproved";
+    case SequenceVerdict::InfeasiblePath: return "infeasible-path";
   }
   return "unknown";
 }
+
+namespace {
+
+// Feasibility as decided exactly by the certificates (within the certificate tolerance).
+bool feasible_by_certificate(const geometry::PathCertificate& c) {
+  return c.endpoints && c.handover_regions.pass && c.inside.pass;
+}
+
+bool strictly_inside(const geometry::PathCertificate& c) {
+  if (!feasible_by_certificate(c)) return false;
+  return std::all_of(c.legs.begin(), c.legs.end(),
+                     [](const geometry::SegmentCheck& l) { return l.from.exactly_inside && l.to.exactly_inside; });
+}
+
+}  // namespace
 
 SequenceVerification verify_sequence(const SequenceProblem& problem, const std::vector<int>& sequence,
                                      const core::paper::AlternatingResult& planner,
@@ -61,22 +81,34 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
   v.planner_iterations = planner.iterations;
   v.planner_converged = planner.converged;
   v.planner_points = planner.points;
+  const std::size_t legs = problem.disks.size();
   const std::vector<Vec2> warm(planner.points.begin() + 1, planner.points.end() - 1);
   for (const NamedSolver& s : solvers) v.solutions.push_back(s.solve(problem, warm));
 
-  // The proved bound: the dual at the directions of every path we have, the best of them.
-  v.lower_bound = (problem.goal - problem.start).norm();
-  auto bound_at = [&](const std::vector<Vec2>& points) {
-    if (points.size() != problem.disks.size() + 1) return;
-    const double lb = core::sequence_exact::dual_lower_bound(
-        problem, core::sequence_exact::leg_directions(problem, points));
-    v.lower_bound = std::max(v.lower_bound, lb);
+  // The rigorous lower bound: the dual at every candidate y we have (the straight line's, each
+  // path's leg directions, each solver's own dual point, each repaired), the best one kept with
+  // the y that gives it. Every evaluation rounds down (core::sequence_exact::dual_lower_bound).
+  v.lower_bound = -std::numeric_limits<double>::infinity();
+  auto consider = [&](std::vector<Vec2> y) {
+    if (y.size() != legs) return;
+    const double lb = core::sequence_exact::dual_lower_bound(problem, y);
+    if (lb > v.lower_bound) {
+      v.lower_bound = lb;
+      v.dual = std::move(y);
+    }
   };
-  bound_at(planner.points);
+  const Vec2 straight = problem.goal - problem.start;
+  consider(std::vector<Vec2>(legs, straight.norm() > 0.0 ? Vec2(straight.normalized()) : Vec2(0.0, 0.0)));
+  auto from_path = [&](const std::vector<Vec2>& points, const std::vector<Vec2>* hint) {
+    if (points.size() != legs + 1) return;
+    consider(core::sequence_exact::leg_directions(problem, points));
+    consider(dual_bound_from_path(problem, points, hint).y);
+  };
+  from_path(planner.points, nullptr);
   for (const SequenceSolution& s : v.solutions) {
-    bound_at(s.points);
-    // A solver's own dual point (its multipliers, repaired where legs vanish) is as valid.
-    if (std::isfinite(s.lower_bound)) v.lower_bound = std::max(v.lower_bound, s.lower_bound);
+    const std::vector<Vec2>* hint = s.multipliers.size() == legs ? &s.multipliers : nullptr;
+    if (hint != nullptr) consider(s.multipliers);
+    from_path(s.points, hint);
   }
 
   v.optimum = v.solutions.empty() ? planner.length : v.solutions.front().length;
@@ -85,20 +117,37 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
       if (a.success && b.success) v.solver_spread = std::max(v.solver_spread, relative_difference(a.length, b.length));
     }
   }
-  v.certified_gap = std::max(0.0, v.planner_length - v.lower_bound);
-  v.relative_gap = v.planner_length > 0.0 ? v.certified_gap / v.planner_length : 0.0;
+  v.solvers_agree = v.solver_spread <= options.agreement_tolerance;
+
   v.planner_certificate = geometry::certify_path(problem.start, problem.goal, problem.disks, planner.points,
                                                  options.certificate_tolerance);
-  if (!v.solutions.empty() && v.solutions.front().points.size() == problem.disks.size() + 1) {
+  v.feasible = feasible_by_certificate(v.planner_certificate);
+  v.strictly_inside = strictly_inside(v.planner_certificate);
+  const geometry::LengthEnclosure length = geometry::polyline_length_enclosure(planner.points);
+  v.upper_bound = length.upper;
+  {
+    // upper - lower rounded up: upper + (-lower), both exact doubles, one rounding.
+    const double gap = v.upper_bound - v.lower_bound;
+    v.certified_gap = std::max(0.0, std::nextafter(gap, std::numeric_limits<double>::infinity()));
+  }
+  v.relative_gap = v.upper_bound > 0.0 ? v.certified_gap / v.upper_bound : 0.0;
+
+  v.optimum_upper = std::numeric_limits<double>::infinity();
+  if (!v.solutions.empty() && v.solutions.front().points.size() == legs + 1) {
     v.optimum_certificate = geometry::certify_path(problem.start, problem.goal, problem.disks,
                                                    v.solutions.front().points, options.certificate_tolerance);
+    v.optimum_feasible = feasible_by_certificate(v.optimum_certificate);
+    v.optimum_upper = geometry::polyline_length_enclosure(v.solutions.front().points).upper;
   }
-  if (v.solver_spread > options.agreement_tolerance) {
-    v.verdict = SequenceVerdict::SolverDisagreement;
-  } else if (v.relative_gap <= options.optimality_tolerance) {
-    v.verdict = SequenceVerdict::CertifiedOptimal;
-  } else {
+  const double tol = options.optimality_tolerance;
+  if (!v.feasible) {
+    v.verdict = SequenceVerdict::InfeasiblePath;
+  } else if (v.certified_gap <= tol * v.upper_bound) {
+    v.verdict = SequenceVerdict::OptimalForSequence;
+  } else if (v.optimum_feasible && v.optimum_upper < length.lower * (1.0 - tol)) {
     v.verdict = SequenceVerdict::Suboptimal;
+  } else {
+    v.verdict = SequenceVerdict::Unproved;
   }
   return v;
 }
@@ -132,6 +181,38 @@ VerificationReport verify_scenario(const core::Scenario& scenario, const core::p
   }
   const SequenceVerification& best = report.sequences.front();
   report.verdict = std::string(to_string(best.verdict));
+  report.wall_time_s = seconds_since(t0);
+  return report;
+}
+
+bool verifiable(const core::PlanResult& plan) {
+  return plan.feasible() && !plan.sequence.empty() && plan.waypoints.size() == plan.sequence.size() + 1;
+}
+
+VerificationReport verify_plan(const core::Scenario& scenario, const core::PlanResult& plan,
+                               const VerifyOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  VerificationReport report;
+  report.method = plan.method;
+  report.plan = plan;
+  if (!plan.feasible()) {
+    report.verdict = "infeasible";
+    report.wall_time_s = seconds_since(t0);
+    return report;
+  }
+  if (!verifiable(plan)) {
+    throw std::invalid_argument("verify: the " + plan.method + " method's path is not in association form (" +
+                                std::to_string(plan.waypoints.size()) + " waypoints for " +
+                                std::to_string(plan.sequence.size()) + " stations): it cannot be verified");
+  }
+  const SequenceProblem problem = core::make_sequence_problem(scenario, plan.sequence);
+  core::paper::AlternatingResult path;
+  path.points = plan.waypoints;
+  path.length = core::polyline_length(plan.waypoints);
+  path.iterations = plan.stats.iterations;
+  path.converged = plan.stats.converged;
+  report.sequences.push_back(verify_sequence(problem, plan.sequence, path, default_solvers(), options));
+  report.verdict = std::string(to_string(report.sequences.front().verdict));
   report.wall_time_s = seconds_since(t0);
   return report;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cellfly/core/sequence_exact/dual_ascent.hpp"
+#include "cellfly/core/sequence_exact/dual_bound.hpp"
 
 namespace cellfly::core::paper {
 
@@ -28,9 +29,12 @@ double prefix_lower_bound(const SequenceProblem& prefix, const std::vector<Vec2>
   y[k - 1] = unit_or_zero(prefix.goal - points[k - 1]);
   double primal = (prefix.goal - points[k - 1]).norm();
   for (std::size_t n = 0; n + 1 < k; ++n) primal += (points[n + 1] - points[n]).norm();
-  const double bound = sequence_exact::ascend_dual_bound(prefix, std::move(y), primal, kRepairSteps).bound;
+  // The ascent steers in double arithmetic; its best y is evaluated again with directed rounding.
+  const std::vector<Vec2> best = sequence_exact::ascend_dual_bound(prefix, std::move(y), primal, kRepairSteps).y;
+  const double bound = sequence_exact::dual_lower_bound(prefix, best);
   // y = the unit start -> goal direction on every leg gives the straight-line bound.
-  return std::max(bound, (prefix.goal - prefix.start).norm());
+  const std::vector<Vec2> straight(k, unit_or_zero(prefix.goal - prefix.start));
+  return std::max(bound, sequence_exact::dual_lower_bound(prefix, straight));
 }
 
 }  // namespace cellfly::core::paper

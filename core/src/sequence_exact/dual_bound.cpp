@@ -3,17 +3,15 @@
 #include <limits>
 #include <stdexcept>
 
-#include "cellfly/geometry/lens.hpp"
+#include "cellfly/geometry/dual_bound.hpp"
 
 namespace cellfly::core::sequence_exact {
 
 namespace {
 
-// min over lens n (1-based, between legs n and n+1) of c . u.
+// min over lens n (1-based, between legs n and n+1) of c . (u - start), rounded down.
 double lens_minimum(const SequenceProblem& p, std::size_t n, const Vec2& c) {
-  if (c.squaredNorm() == 0.0) return 0.0;
-  const geometry::Lens lens{p.disks[n - 1], p.disks[n]};
-  return c.dot(lens.minimise_linear(c));
+  return geometry::lens_linear_minimum_lower(p.disks[n - 1], p.disks[n], c, p.start);
 }
 
 }  // namespace
@@ -22,9 +20,7 @@ double dual_lower_bound(const SequenceProblem& p, const std::vector<Vec2>& y) {
   const std::size_t legs = p.disks.size();
   if (y.size() != legs) throw std::invalid_argument("dual_lower_bound: one direction per leg is needed");
   if (legs == 0) return 0.0;
-  double bound = y[legs - 1].dot(p.goal) - y[0].dot(p.start);
-  for (std::size_t n = 1; n < legs; ++n) bound += lens_minimum(p, n, y[n - 1] - y[n]);
-  return bound;
+  return geometry::dual_lower_bound(p.start, p.goal, p.disks, y);
 }
 
 std::vector<Vec2> leg_directions(const SequenceProblem& p, const std::vector<Vec2>& points) {

@@ -112,6 +112,15 @@ PathCertificate certify_path(const Vec2& start, const Vec2& goal, const std::vec
         const std::vector<Disk> run_disks(disks.begin() + (i - 1), disks.begin() + (j + 1));
         prop = detail::group_proposition1(points[i - 1], points[j + 1], run, run_disks, t);
         kkt = detail::group_kkt(points[i - 1], points[j + 1], run, tol.direction);
+        if (final > first) {
+          // Point by point, as the paper states it: every member has a coincident neighbour in
+          // the run, so it lies on the segment joining its neighbours (non-turning). The joint
+          // test above only says whether the proposition also locates the run's bend.
+          prop.coincident = true;
+          prop.locates_bend = prop.pass;
+          if (!prop.pass) prop.kind = HandoverPointKind::NonTurning;
+          prop.pass = true;
+        }
       }
       for (int k = first; k <= final; ++k) {
         HandoverPointCertificate& c = out.points[k - 1];
@@ -125,6 +134,7 @@ PathCertificate certify_path(const Vec2& start, const Vec2& goal, const std::vec
   }
   for (const HandoverPointCertificate& c : out.points) {
     record(out.proposition1, c.proposition1.pass, c.index);
+    record(out.proposition1_bend, c.proposition1.locates_bend, c.index);
     record(out.kkt, c.kkt.pass, c.index);
   }
   return out;

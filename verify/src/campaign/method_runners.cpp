@@ -15,7 +15,7 @@ MethodRunners MethodRunners::standard(const core::MethodOptions& options) {
     });
   }
   // "nlp": the exact optimum of the sequence the paper method chose; its certified gap is the
-  // paper method's proved relative gap on that sequence (planner length - dual bound).
+  // paper method's proved relative gap on that sequence ((upper - lower) / upper of the rigorous bracket).
   runners.add("nlp", [options](const core::Scenario& sc) {
     const core::paper::SequenceSearchOptions search = core::paper_search_options(options);
     VerifyOptions verify_options;

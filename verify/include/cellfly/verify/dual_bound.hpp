@@ -9,21 +9,20 @@ namespace cellfly::verify {
 using core::SequenceProblem;
 using core::Vec2;
 
-/// The dual lower bound of math.md section 5 for P3(B):
-///   LB(y) = y_N . t - y_1 . s + sum_{n=1..N-1} min_{u in Lambda_n} (y_n - y_{n+1}) . u
-/// for any y_1..y_N with |y_n| <= 1; each minimum is closed form (geometry::Lens::minimise_linear).
+/// A dual point of math.md section 5 for P3(B) and its bound,
+///   LB(y) = y_N . t - y_1 . s + sum_{n=1..N-1} min_{u in Lambda_n} (y_n - y_{n+1}) . u,
+/// evaluated by the project's one routine, core::sequence_exact::dual_lower_bound (directed
+/// rounding: `lower_bound` <= the exact LB(y / max(1, max |y_n|)) <= every path's length).
 struct DualBound {
-  double lower_bound = 0.0;      ///< LB(y) minus rounding_margin
-  double rounding_margin = 0.0;  ///< subtracted to cover double rounding (not a formal proof)
-  std::vector<Vec2> y;           ///< y_1..y_N, each |y_n| <= 1
-  std::vector<Vec2> minimisers;  ///< w_1..w_{N-1}: the lens points attaining each minimum
+  double lower_bound = 0.0;      ///< LB(y), rounded down
+  std::vector<Vec2> y;           ///< y_1..y_N, the dual point certifying lower_bound
   double initial_bound = 0.0;    ///< lower_bound before any repair step
   int free_legs = 0;             ///< legs without a direction (vanished), repaired
   int repair_steps = 0;          ///< projected-subgradient steps taken
 };
 
-/// LB(y) in closed form. y must have N entries; any |y_n| > 1 is scaled back onto the unit
-/// circle. Throws std::invalid_argument on a size mismatch.
+/// LB(y) at y as given (no rescaling of y itself; see core::sequence_exact::dual_lower_bound).
+/// Throws std::invalid_argument on a size mismatch.
 DualBound dual_lower_bound(const SequenceProblem& problem, const std::vector<Vec2>& y);
 
 struct DualBoundOptions {

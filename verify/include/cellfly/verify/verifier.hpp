@@ -26,38 +26,55 @@ std::vector<NamedSolver> default_solvers();
 
 struct VerifyOptions {
   std::size_t max_sequences = 0;     ///< verify the best K evaluated sequences; 0: all of them
-  double agreement_tolerance = 1e-7; ///< solvers must agree on the length to this (relative)
-  double optimality_tolerance = 1e-9;///< planner within this of the optimum: optimal for its sequence
+  double agreement_tolerance = 1e-7; ///< check: solvers agree on the length to this (relative)
+  double optimality_tolerance = 1e-9;///< proved bracket (upper - lower) within this of upper: optimal
   geometry::CertificateTolerance certificate_tolerance;
 };
 
+/// What is proved about one sequence's path. Only the exact feasibility decision and the
+/// rigorous bracket [lower_bound, upper_bound] enter it; the numerical checks never do.
 enum class SequenceVerdict {
-  CertifiedOptimal,    ///< planner length - lower bound within the optimality tolerance
-  Suboptimal,          ///< the planner's path is longer than the proved optimum for its sequence
-  SolverDisagreement,  ///< the exact solvers disagree beyond the agreement tolerance
+  OptimalForSequence,  ///< feasible (exact), and upper_bound - lower_bound <= tolerance * upper_bound
+  Suboptimal,          ///< a feasible reference path is proved shorter by more than the tolerance
+  Unproved,            ///< feasible, but the bracket does not close and no shorter path is proved
+  InfeasiblePath,      ///< the path fails the exact feasibility decision
 };
 std::string_view to_string(SequenceVerdict verdict);
 
 struct SequenceVerification {
   std::vector<int> sequence;
-  double planner_length = 0.0;
+  double planner_length = 0.0;              ///< the verified path's length (double arithmetic)
   long planner_iterations = 0;
   bool planner_converged = true;
   std::vector<Vec2> planner_points;
   std::vector<SequenceSolution> solutions;  ///< one per solver, in default_solvers() order
-  double optimum = 0.0;                     ///< the reference solver's length
-  double lower_bound = 0.0;                 ///< best proved dual bound (math.md section 5)
-  double certified_gap = 0.0;               ///< planner_length - lower_bound, metres
-  double relative_gap = 0.0;                ///< certified_gap / planner_length
-  double solver_spread = 0.0;               ///< largest relative difference between solvers
-  geometry::PathCertificate planner_certificate;  ///< on the planner's path
+  double optimum = 0.0;                     ///< the reference solver's length (numerical)
+
+  // -- exact: decided on the doubles (CGAL), within the certificate tolerance
+  bool feasible = false;          ///< endpoints, handover regions and legs in their disks pass
+  bool strictly_inside = false;   ///< every point in its disks with no tolerance
+  bool optimum_feasible = false;  ///< the same decision on the reference solver's path
+
+  // -- rigorous: directed rounding
+  std::vector<Vec2> dual;          ///< y_1..y_N certifying lower_bound
+  double lower_bound = 0.0;        ///< LB(dual / max(1, max |y_n|)) rounded down: <= the optimum
+  double upper_bound = 0.0;        ///< the verified path's length rounded up
+  double certified_gap = 0.0;      ///< upper_bound - lower_bound, rounded up (>= 0)
+  double relative_gap = 0.0;       ///< certified_gap / upper_bound
+  double optimum_upper = 0.0;      ///< the reference path's length rounded up
+
+  // -- numerical checks (tolerances in options)
+  double solver_spread = 0.0;                     ///< largest relative difference between solvers
+  bool solvers_agree = true;                      ///< solver_spread <= agreement_tolerance
+  geometry::PathCertificate planner_certificate;  ///< on the verified path (Proposition 1, KKT checks)
   geometry::PathCertificate optimum_certificate;  ///< on the reference optimum's path
-  SequenceVerdict verdict = SequenceVerdict::CertifiedOptimal;
+  SequenceVerdict verdict = SequenceVerdict::Unproved;
 };
 
 struct VerificationReport {
-  core::PlanResult plan;                      ///< the paper planner's answer
-  std::vector<SequenceVerification> sequences;///< best planner length first
+  std::string method = "paper";               ///< whose path is verified
+  core::PlanResult plan;                      ///< that method's answer
+  std::vector<SequenceVerification> sequences;///< the method's own sequence first
   std::string verdict;                        ///< of the chosen sequence (sequences.front())
   double wall_time_s = 0.0;
 };
@@ -70,5 +87,14 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
 /// Runs the paper planner on the scenario, then verifies the sequences it evaluated.
 VerificationReport verify_scenario(const core::Scenario& scenario, const core::paper::SequenceSearchOptions& search = {},
                                    const VerifyOptions& options = {});
+
+/// Whether a method's answer can be verified: a feasible plan in association form (a
+/// sequence of N stations and N + 1 waypoints). Infeasible plans are reported as such.
+bool verifiable(const core::PlanResult& plan);
+
+/// Verifies another method's answer: its own sequence and path, nothing else. Throws
+/// std::invalid_argument when the plan is feasible but not verifiable.
+VerificationReport verify_plan(const core::Scenario& scenario, const core::PlanResult& plan,
+                               const VerifyOptions& options = {});
 
 }  // namespace cellfly::verify
