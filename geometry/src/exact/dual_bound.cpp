@@ -10,6 +10,8 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -34,6 +36,19 @@ IV point(const Vec2& p) { return {I(p.x()), I(p.y())}; }
 
 bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
+// The interval square root without changing the rounding mode (CGAL's switches to downward
+// and back for the lower end, twice per call, which dominated the cost): under upward
+// rounding sqrt(x) rounds up, and the double just below that is below the exact root.
+// A lower end that is not positive gives 0 (tangency, or roundoff below zero).
+I sqrt_up_only(const I& x) {
+  double lo = 0.0;
+  if (x.inf() > 0.0) {
+    const double up = CGAL::IA_sqrt_up(x.inf());
+    lo = std::bit_cast<double>(std::bit_cast<std::uint64_t>(up) - 1u);  // up > 0, finite
+  }
+  return I(lo, CGAL::IA_sqrt_up(x.sup()));
+}
+
 // min over A ∩ B of c . u, A and B given relative to the origin (as intervals), rounded down.
 //
 // Exactly: with |c| > 0, let e_A = A - r_A c/|c| be the point of disk A minimising c . u (value
@@ -50,7 +65,7 @@ bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y())
 double lens_lower(const IV& c, const IV& A, double ra, const IV& B, double rb) {
   const I c2 = norm2(c);
   if (c2.sup() == 0.0) return 0.0;  // c = 0 exactly
-  const I cn = CGAL::sqrt(c2);
+  const I cn = sqrt_up_only(c2);
   const I cA = dot(c, A);
   const I a = cA - ra * cn;
   const I b = dot(c, B) - rb * cn;
@@ -74,9 +89,19 @@ double lens_lower(const IV& c, const IV& A, double ra, const IV& B, double rb) {
   const I disc = 4.0 * ra2 * d2 - CGAL::square(k);
   if (disc.sup() < 0.0) return on_arcs;  // no corner: the lens is empty (an infeasible sequence)
   const I c_perp = c.y * D.x - c.x * D.y;
-  // The interval square root of a disc whose lower end is negative starts at 0 (tangency).
-  const I corner = cA + (k * cD - CGAL::sqrt(disc) * CGAL::abs(c_perp)) / (2.0 * d2);
-  return std::max(on_arcs, corner.inf());
+  // The lower end of c.g_A + num / q, num = k (c.D) - sqrt(disc) |c.D_perp|, q = 2 d^2 > 0, in
+  // scalar steps under upward rounding (no branch on signs; CGAL's abs and division branch):
+  //   num >= (k c.D)_lo - P with P = sqrt(disc)_hi * max|c.D_perp| rounded up, so
+  //   num >= -nn with nn = P - (k c.D)_lo rounded up; num / q >= -max(nn / q_lo, nn / q_hi)
+  //   (each quotient rounded up); the sum with (c.g_A)_lo is rounded down as -(x - y) upward.
+  // A negative lower end of disc is tangency: its square root's upper end is what enters.
+  const double abs_perp = std::max(-c_perp.inf(), c_perp.sup());
+  const double sqrt_disc = CGAL::IA_sqrt_up(disc.sup());
+  const double nn = CGAL::IA_opacify(CGAL::IA_opacify(sqrt_disc * abs_perp) - (k * cD).inf());
+  const I q = 2.0 * d2;
+  const double quotient = std::max(CGAL::IA_opacify(nn / q.inf()), CGAL::IA_opacify(nn / q.sup()));
+  const double corner = -CGAL::IA_opacify(quotient - cA.inf());
+  return std::max(on_arcs, corner);
 }
 
 }  // namespace
@@ -123,7 +148,7 @@ double dual_lower_bound(const Vec2& start, const Vec2& goal, std::span<const Dis
     // LB(y / M) = LB(y) / M for M = max(1, max |y_n|) (LB is positively homogeneous), and y / M
     // has every norm <= 1. M is enclosed in sqrt([m2_lo, m2_hi]); the interval quotient's lower
     // end is below LB(y) / M whatever the sign of LB(y).
-    lower = (I(lower) / CGAL::sqrt(I(m2_lo, m2_hi))).inf();
+    lower = (I(lower) / sqrt_up_only(I(m2_lo, m2_hi))).inf();
   }
   return lower;
 }
@@ -139,7 +164,7 @@ LengthEnclosure polyline_length_enclosure(std::span<const Vec2> points) {
   CGAL::Protect_FPU_rounding<true> upward;
   I total(0.0);
   for (std::size_t n = 1; n < points.size(); ++n) {
-    total += CGAL::sqrt(norm2(sub(point(points[n]), point(points[n - 1]))));
+    total += sqrt_up_only(norm2(sub(point(points[n]), point(points[n - 1]))));
   }
   return {total.inf(), total.sup()};
 }
