@@ -70,6 +70,11 @@ TEST(VerifyCommand, JsonCertificateRecomputes) {
       EXPECT_TRUE(v == "pass" || v == "fail") << key;
     }
   }
+  ASSERT_TRUE(doc.contains("global_lower_bound"));
+  ASSERT_TRUE(doc.contains("optimal_over_all_sequences"));
+  if (!doc["global_lower_bound"].is_null()) {
+    EXPECT_LE(doc["global_lower_bound"].get<double>(), doc["sequences"][0]["upper_bound"].get<double>());
+  }
   // The chosen sequence's path is the plan's: its 50-digit length is below upper_bound.
   std::vector<geometry::Vec2> waypoints;
   for (const json& v : doc["plan"]["waypoints"]) waypoints.emplace_back(v[0].get<double>(), v[1].get<double>());

@@ -216,5 +216,51 @@ TEST(VerifyPlan, VerifiesMethodOnesOwnSequence) {
   EXPECT_THROW((void)verify_plan(sc, broken), std::invalid_argument);
 }
 
+// Over all sequences: the rigorous global lower bound (branch and bound's pruned prefix bounds
+// and every evaluated sequence's lower bound) is at most the exact optimum of every sequence,
+// taken from an exhaustive run (the 50-digit length of each solver path lying exactly in its
+// disks), with and without the union-optimum floor; without the floor it proves the planner's
+// answer optimal over all sequences on most instances.
+TEST(GlobalLowerBound, BelowEverySequencesOptimum) {
+  int checked = 0;
+  int proved = 0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    core::LayoutOptions o;
+    o.stations = 5;
+    o.width = 1800.0;
+    o.height = 1800.0;
+    o.layout = seed % 2 ? core::Layout::Hex : core::Layout::Uniform;
+    const core::Scenario sc = core::generate_instance(o, core::instance_seed(71, seed));
+    core::paper::SequenceSearchOptions all;
+    all.branch_and_bound = false;
+    const VerificationReport exhaustive = verify_scenario(sc, all);
+    if (!exhaustive.plan.feasible()) continue;
+    hp::Real optimum = std::numeric_limits<double>::infinity();
+    for (const SequenceVerification& v : exhaustive.sequences) {
+      const SequenceProblem p = core::make_sequence_problem(sc, v.sequence);
+      for (const SequenceSolution& s : v.solutions) {
+        if (hp::strictly_feasible(p.start, p.goal, p.disks, s.points)) optimum = std::min(optimum, hp::length(s.points));
+      }
+    }
+    ASSERT_TRUE(std::isfinite(static_cast<double>(optimum))) << "seed " << seed;
+    ASSERT_TRUE(std::isfinite(exhaustive.global_lower_bound));
+    EXPECT_LE(hp::Real(exhaustive.global_lower_bound), optimum) << "seed " << seed;
+    for (const bool floor : {false, true}) {
+      core::paper::SequenceSearchOptions bb;
+      bb.optimum_floor = floor;
+      const VerificationReport report = verify_scenario(sc, bb);
+      ASSERT_TRUE(std::isfinite(report.global_lower_bound)) << "seed " << seed;
+      EXPECT_LE(hp::Real(report.global_lower_bound), optimum) << "seed " << seed << " floor " << floor;
+      EXPECT_LE(report.global_lower_bound, report.sequences.front().upper_bound);
+      if (!floor) proved += report.optimal_over_all_sequences ? 1 : 0;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+  EXPECT_GE(proved * 2, checked);
+  ::testing::Test::RecordProperty("instances", checked);
+  ::testing::Test::RecordProperty("proved_optimal_over_all_sequences_without_floor", proved);
+}
+
 }  // namespace
 }  // namespace cellfly::verify

@@ -56,6 +56,8 @@ json report_to_json(const VerificationReport& report, const core::Scenario& scen
   out["planner_length"] = report.plan.feasible() ? json(report.plan.length) : json(nullptr);
   out["method"] = report.method;
   out["verdict"] = report.verdict;
+  out["global_lower_bound"] = number_or_null(report.global_lower_bound);
+  out["optimal_over_all_sequences"] = report.optimal_over_all_sequences;
   out["plan"] = core::plan_to_json(report.plan, scenario);
   json sequences = json::array();
   for (const SequenceVerification& v : report.sequences) {
@@ -146,6 +148,14 @@ std::string report_table(const VerificationReport& report, const core::Scenario&
        << v.lower_bound << std::setw(15) << v.upper_bound << std::setw(14) << gap.str() << "| " << std::setw(12)
        << v.optimum << std::setw(10) << checks << std::setw(6) << (v.solvers_agree ? "yes" : "NO") << "| "
        << to_string(v.verdict) << "\n";
+  }
+  if (std::isfinite(report.global_lower_bound)) {
+    os << "\nover all sequences: rigorous lower bound " << report.global_lower_bound << " m; "
+       << (report.optimal_over_all_sequences ? "optimal over all sequences, proved"
+                                             : "optimality over all sequences not proved")
+       << "\n";
+  } else if (report.method == "paper") {
+    os << "\nover all sequences: no rigorous bound (not every evaluated sequence was verified)\n";
   }
   const geometry::CertificateTolerance& t = options.certificate_tolerance;
   std::ostringstream tol;

@@ -181,6 +181,16 @@ VerificationReport verify_scenario(const core::Scenario& scenario, const core::p
   }
   const SequenceVerification& best = report.sequences.front();
   report.verdict = std::string(to_string(best.verdict));
+  const std::size_t evaluated = planner.last_search().evaluated.size();
+  if (report.sequences.size() == evaluated) {
+    // Every simple sequence was evaluated (and is verified here) or extends a partial sequence
+    // the search dropped with a proved prefix bound.
+    double global = planner.last_search().pruned_bound;
+    for (const SequenceVerification& v : report.sequences) global = std::min(global, v.lower_bound);
+    report.global_lower_bound = global;
+    report.optimal_over_all_sequences =
+        best.feasible && best.upper_bound - global <= options.optimality_tolerance * best.upper_bound;
+  }
   report.wall_time_s = seconds_since(t0);
   return report;
 }

@@ -29,6 +29,7 @@ struct Partial {
   std::vector<int> sequence;
   std::vector<Vec2> handovers;  // u_1..u_{k-1} of the relaxed prefix, for warm starts
   double bound = 0.0;
+  double proved = 0.0;  // the prefix bound alone (directed rounding), without the floor
   long rank = 0;  // the bound quantised to kPruneMargin of the start-goal scale, for ordering
 };
 
@@ -146,9 +147,14 @@ class Search {
     towards.goal = geometry::clamp_into(prefix.disks.back(), sc_.goal);
     AlternatingResult r = alternate_handovers(towards, kPrefixIteration, warm);
     r.points.pop_back();
-    node->bound = std::max(prefix_lower_bound(prefix, r.points), result_.floor);
+    node->proved = prefix_lower_bound(prefix, r.points);
+    node->bound = std::max(node->proved, result_.floor);
     node->handovers.assign(r.points.begin() + 1, r.points.end());
-    if (!cannot_beat_best(node->bound)) node->bound = std::max(node->bound, exact_prefix_bound(prefix));
+    if (!cannot_beat_best(node->bound)) {
+      const double exact = exact_prefix_bound(prefix);
+      node->proved = std::max(node->proved, exact);
+      node->bound = std::max(node->bound, exact);
+    }
     node->rank = static_cast<long>(std::floor(node->bound / rank_quantum_));
     return node;
   }
@@ -180,6 +186,8 @@ class Search {
       open.pop();
       if (cannot_beat_best(node->bound)) {
         result_.pruned += static_cast<long>(open.size()) + 1;
+        note_pruned(*node);
+        for (; !open.empty(); open.pop()) note_pruned(*open.top());
         break;
       }
       const int last = node->sequence.back();
@@ -199,12 +207,15 @@ class Search {
         auto child = make_partial(std::move(seq), &warm);
         if (cannot_beat_best(child->bound)) {
           ++result_.pruned;
+          note_pruned(*child);
           continue;
         }
         open.push(std::move(child));
       }
     }
   }
+
+  void note_pruned(const Partial& node) { result_.pruned_bound = std::min(result_.pruned_bound, node.proved); }
 
   // Exhaustive enumeration of every simple U0 -> UF path (the reference for the bound).
   void depth_first(int station) {

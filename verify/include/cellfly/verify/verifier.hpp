@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,13 @@ struct VerificationReport {
   core::PlanResult plan;                      ///< that method's answer
   std::vector<SequenceVerification> sequences;///< the method's own sequence first
   std::string verdict;                        ///< of the chosen sequence (sequences.front())
+  /// Rigorous, paper method only, when every evaluated sequence was verified: min(the branch
+  /// and bound's pruned prefix bounds, every verified sequence's lower_bound), a lower bound on
+  /// the length of every path through any association sequence. NaN when not available.
+  double global_lower_bound = std::numeric_limits<double>::quiet_NaN();
+  /// The chosen path is feasible and its upper_bound is within the optimality tolerance of
+  /// global_lower_bound: optimal over all sequences, proved.
+  bool optimal_over_all_sequences = false;
   double wall_time_s = 0.0;
 };
 

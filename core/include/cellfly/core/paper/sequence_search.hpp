@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "cellfly/core/association_graph.hpp"
@@ -34,7 +35,13 @@ struct SequenceSearchResult {
   long pruned = 0;                           ///< partial sequences dropped by the bound
   long expansions = 0;
   long total_iterations = 0;
-  double floor = 0.0;  ///< the proved lower bound on every sequence (0 without optimum_floor)
+  double floor = 0.0;  ///< the union optimum's lower bound on every sequence (0 without optimum_floor)
+  /// The smallest proved prefix bound (dual bound with directed rounding, without the floor)
+  /// over the partial sequences dropped by branch and bound, and the ones left open when it
+  /// stopped; +inf when none was dropped (exhaustive search). Every simple sequence is either
+  /// in `evaluated` or extends one of those, so min(pruned_bound, the evaluated sequences'
+  /// proved lower bounds) is a proved lower bound over all sequences.
+  double pruned_bound = std::numeric_limits<double>::infinity();
 };
 
 /// Candidate association sequences (simple U0 -> UF paths of the graph), each optimised by
