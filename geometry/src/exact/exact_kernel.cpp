@@ -1,11 +1,12 @@
-// The only translation unit that includes CGAL. Every quantity is written once, generic in the
-// number type NT, and evaluated first with CGAL's interval arithmetic (rounding towards +inf
-// under Protect_FPU_rounding). Where an interval comparison cannot decide a branch, both
-// branches are evaluated and their hull kept, so the interval pass encloses the exact value and
-// only a final verdict can be undecided: that raises Uncertain_conversion_exception and the
-// verdict is evaluated again with an exact number type, CGAL::Mpzf for polynomial predicates
-// (sums and products of the input doubles) and CORE::Expr where square roots enter. A double is
-// a rational, so every verdict is the exact one on the given coordinates.
+// One of the two translation units that include CGAL (the other: dual_bound.cpp). Every
+// quantity is written once, generic in the number type NT, and evaluated first with CGAL's
+// interval arithmetic (rounding towards +inf under Protect_FPU_rounding). Where an interval
+// comparison cannot decide a branch, both branches are evaluated and their hull kept, so the
+// interval pass encloses the exact value and only a final verdict can be undecided: that raises
+// Uncertain_conversion_exception and the verdict is evaluated again with an exact number type,
+// CGAL::Mpzf for polynomial predicates (sums and products of the input doubles) and CORE::Expr
+// where square roots enter. A double is a rational, so every verdict is the exact one on the
+// given coordinates.
 
 #include "exact_kernel.hpp"
 
