@@ -1,7 +1,7 @@
-// The certificates' translation unit that includes CGAL (exact_coverage.cpp and
-// length_bounds.cpp, beside it, are the others). Every quantity is written once, generic in the
-// number type NT, and evaluated first with CGAL's interval arithmetic (rounding towards +inf
-// under Protect_FPU_rounding). Where an interval comparison cannot decide a branch, both
+// One of the certificates' translation units that include CGAL (exact_coverage.cpp,
+// length_bounds.cpp and dual_bound.cpp are the others). Every quantity is written once, generic
+// in the number type NT, and evaluated first with CGAL's interval arithmetic (rounding towards
+// +inf under Protect_FPU_rounding). Where an interval comparison cannot decide a branch, both
 // branches are evaluated and their hull kept, so the interval pass encloses the exact value and
 // only a final verdict can be undecided: that raises Uncertain_conversion_exception and the
 // verdict is evaluated again with an exact number type, CGAL::Mpzf for polynomial predicates
