@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include "cellfly/core/sequence_problem.hpp"
+#include "cellfly/geometry/circle_intersection.hpp"
 #include "cellfly/geometry/exact_coverage.hpp"
 #include "cellfly/geometry/lens.hpp"
+#include "cellfly/geometry/tolerance.hpp"
 
 namespace cellfly::core {
 
@@ -49,6 +51,13 @@ int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& 
       return geometry::in_closed_disk_exactly(p, a) && geometry::in_closed_disk_exactly(p, b);
     };
     if (inside_both(u)) continue;
+    const double reach = geometry::slack(std::max(a.radius, b.radius));
+    // Tangent disks share one point: their touching point, where it is a double.
+    const geometry::CircleIntersection touch = geometry::intersect_circles(a, b);
+    if (touch.count == 1 && (touch.points[0] - u).norm() <= reach && inside_both(touch.points[0])) {
+      u = touch.points[0];
+      continue;
+    }
     // Alternating radial pulls into whichever disk excludes it (convex sets: the pulls converge
     // on the intersection), to a margin inside the circle of one ulp of the coordinates,
     // doubled each round.
@@ -62,7 +71,9 @@ int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& 
         pulled = d->center + offset * (want / offset.norm());
       }
     }
-    if (inside_both(pulled) && (pulled - u).norm() <= 1e-9 * std::max(a.radius, b.radius)) {
+    // A move of rounding's size only (reach): a point further out is a defect for the caller's
+    // checks to find, not to hide.
+    if (inside_both(pulled) && (pulled - u).norm() <= reach) {
       u = pulled;
       continue;
     }
@@ -71,6 +82,7 @@ int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& 
     bool placed = false;
     for (int k = -52; k <= -16 && !placed; ++k) {
       const Vec2 moved = u + std::ldexp(1.0, k) * (target - u);
+      if ((moved - u).norm() > reach) break;
       if (inside_both(moved)) {
         u = moved;
         placed = true;

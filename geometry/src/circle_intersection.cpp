@@ -84,16 +84,17 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
     out.count = 1;
     // The touching point lies beyond the smaller disk, on the side away from the larger centre:
     // the external division of the centres in the ratio of the radii (as a double where it is
-    // one); for radii within the tolerance of each other, the old construction along dir.
+    // one); nested within the slack, or radii within it of each other, the construction along
+    // dir (the division would land off the circles by ra (|ra - rb| - d) / |ra - rb|).
     const double dr = ra - rb;
-    if (std::abs(dr) > tol) {
+    if (inner >= 0.0 && std::abs(dr) > tol) {  // touching exactly (not nested within the slack)
       out.points[0] = (ra * b.center - rb * a.center) / dr;
     } else {
       out.points[0] = ra >= rb ? a.center + dir * (0.5 * (ra + d + rb)) : a.center + dir * (0.5 * (d - rb - ra));
     }
     return out;
   }
-  const double x = (d * d + ra * ra - rb * rb) / (2.0 * d);
+  const double x = (value(d2) + (ra - rb) * (ra + rb)) / (2.0 * d);
   const Vec2 foot = a.center + dir * x;
   const Vec2 left(-dir.y(), dir.x());
   out.relation = CircleRelation::Crossing;

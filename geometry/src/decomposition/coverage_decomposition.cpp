@@ -138,9 +138,11 @@ NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c) {
   const NT uy = NT(b.center.y()) - NT(a.center.y());
   const NT vx = NT(c.center.x()) - NT(a.center.x());
   const NT vy = NT(c.center.y()) - NT(a.center.y());
-  const NT ra2 = NT(a.radius) * NT(a.radius);
-  const NT alpha = ux * ux + uy * uy + ra2 - NT(b.radius) * NT(b.radius);
-  const NT beta = vx * vx + vy * vy + ra2 - NT(c.radius) * NT(c.radius);
+  // The weights as the triangulation has them (r * r rounded), so that this classification and
+  // the triangulation's grouping of faces speak of the same power diagram.
+  const NT ra2 = NT(a.radius * a.radius);
+  const NT alpha = ux * ux + uy * uy + ra2 - NT(b.radius * b.radius);
+  const NT beta = vx * vx + vy * vy + ra2 - NT(c.radius * c.radius);
   const NT det = ux * vy - uy * vx;
   const NT nx = alpha * vy - beta * uy;
   const NT ny = beta * ux - alpha * vx;
@@ -295,19 +297,31 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   // the cells around it: it is left out, its neighbour standing for it.
   if (rt.dimension() >= 1 && !std::is_same_v<Triangulation, Delaunay>) {
     std::vector<std::pair<typename Triangulation::Vertex_handle, int>> inside;
-    for (typename Triangulation::Vertex_handle v : rt.finite_vertex_handles()) {
-      typename Triangulation::Vertex_circulator vc = rt.incident_vertices(v);
-      const typename Triangulation::Vertex_circulator done = vc;
-      if (vc == nullptr) continue;
-      do {
-        if (!rt.is_infinite(vc) && disk_inside(disk_of(v), disk_of(vc))) {
-          inside.emplace_back(v, vc->info());
-          break;
+    std::vector<char> marked(disks.size(), 0);
+    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
+      const typename Triangulation::Vertex_handle u = e.first->vertex(Triangulation::ccw(e.second));
+      const typename Triangulation::Vertex_handle w = e.first->vertex(Triangulation::cw(e.second));
+      // Every contained disk is marked, whatever the order of the edges (which follows memory
+      // addresses): a chain of containers ends at a disk that is in none, as equal disks have
+      // one representative already.
+      for (const auto& [in, around] : {std::pair{u, w}, std::pair{w, u}}) {
+        if (marked[static_cast<std::size_t>(in->info())] != 0) continue;
+        if (disk_inside(disk_of(in), disk_of(around))) {
+          marked[static_cast<std::size_t>(in->info())] = 1;
+          inside.emplace_back(in, around->info());
         }
-      } while (++vc != done);
+      }
+    }
+    for (const auto& [v, container] : inside) out.representative[static_cast<std::size_t>(v->info())] = container;
+    for (const auto& [v, container] : inside) {
+      int rep = container;
+      for (std::size_t guard = 0; marked[static_cast<std::size_t>(rep)] != 0 && guard < inside.size(); ++guard) {
+        rep = out.representative[static_cast<std::size_t>(rep)];
+      }
+      out.representative[static_cast<std::size_t>(v->info())] = rep;
     }
     for (const auto& [v, container] : inside) {
-      out.representative[static_cast<std::size_t>(v->info())] = container;
+      (void)container;
       rt.remove(v);
     }
   }
@@ -330,8 +344,15 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       const auto& opposite = g->vertex(g->index(f))->point();
       if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
     }
+    // Each class is represented by its first face (the order of the faces does not depend on
+    // memory addresses; the order in which the edges joined them does).
     face_class.resize(face_end.size());
-    for (std::size_t k = 0; k < face_end.size(); ++k) face_class[k] = same_vertex.find(static_cast<int>(k));
+    std::vector<int> first_of_root(face_end.size(), -1);
+    for (std::size_t k = 0; k < face_end.size(); ++k) {
+      int& first = first_of_root[static_cast<std::size_t>(same_vertex.find(static_cast<int>(k)))];
+      if (first < 0) first = static_cast<int>(k);
+      face_class[k] = first;
+    }
     for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
       const auto k = static_cast<std::size_t>(f->info().index);
       if (face_class[k] != static_cast<int>(k)) continue;
@@ -426,6 +447,27 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   out.portal_ids.resize(static_cast<std::size_t>(out.portal_offsets.back()));
   for (std::size_t c = 0; c < disks.size(); ++c) {
     std::copy_n(gathered.begin() + row_of[c].first, row_of[c].second, out.portal_ids.begin() + out.portal_offsets[c]);
+  }
+
+  // The union's components are those of the triangulation's edges between overlapping disks
+  // (the power diagram restricted to the union is connected where the union is): the portals
+  // must join the same stations, or a portal was lost.
+  {
+    DisjointSets by_portals(disks.size());
+    for (const Portal& p : out.portals) by_portals.join_into(p.cell_a, p.cell_b);
+    std::vector<char> has_portal(disks.size(), 0);
+    for (const Portal& p : out.portals) has_portal[static_cast<std::size_t>(p.cell_a)] = has_portal[static_cast<std::size_t>(p.cell_b)] = 1;
+    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
+      const auto [a, b] = stations_of(e);
+      // A station without portals has an empty cell (its disk is covered by others) or is a
+      // whole disk touching none: no component of its own to compare.
+      if (has_portal[static_cast<std::size_t>(a)] == 0 || has_portal[static_cast<std::size_t>(b)] == 0) continue;
+      if (disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)]) &&
+          by_portals.find(a) != by_portals.find(b)) {
+        throw std::logic_error("decompose_coverage: overlapping disks " + std::to_string(a) + " and " +
+                               std::to_string(b) + " share no chain of portals");
+      }
+    }
   }
 
   // A cell without portals is either the whole disk (its centre beats every neighbour) or

@@ -19,11 +19,14 @@ void fill_path(PlanResult& result, const Scenario& scenario, const std::vector<i
 
 /// Moves each handover point u_n (n = 1..N-1) that lies outside one of its two serving disks
 /// (stations sequence[n-1] and sequence[n], indexed into `disks`), as decided exactly on its
-/// doubles: first by radial pulls into each disk in turn to a margin of a few ulps, else by the
+/// doubles: to the disks' touching point where they are tangent and it is a double, else by
+/// radial pulls into each disk in turn to a margin of a few ulps, else by the
 /// least of the steps 2^-52, 2^-51, ... 2^-16 of the way toward the middle of the disks' common
 /// stretch of the centre line that puts it in both (a thin lens's corner is a sharp wedge).
-/// Start and goal stay as given. Returns how many points no such move places (two disks
-/// tangent at a point that is not a double): those keep their place, a few ulps outside.
+/// No point moves further than the slack of the larger disk (tolerance.hpp): a point further
+/// out is left for the callers' checks. Start and goal stay as given. Returns how many points
+/// no such move places (two disks tangent at a point that is not a double, or a point too far
+/// out): those keep their place.
 int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& sequence,
                              const std::vector<Disk>& disks);
 
