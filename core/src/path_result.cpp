@@ -40,18 +40,56 @@ void fill_path(PlanResult& result, const Scenario& scenario, const std::vector<i
   }
 }
 
+namespace {
+
+// Whether p lies inside disk d by a margin that double arithmetic cannot get wrong: the
+// computed |p - c|^2 - r^2 is within 8 eps (|p - c|^2 + r^2) of the exact value, far below
+// the 1e-13 used here. False says nothing.
+bool clearly_inside(const Vec2& p, const Disk& d) {
+  const double dx = p.x() - d.center.x();
+  const double dy = p.y() - d.center.y();
+  const double q = dx * dx + dy * dy;
+  const double r2 = d.radius * d.radius;
+  return q - r2 < -1e-13 * (q + r2);
+}
+
+// Pulls p radially to 1 - 4e-13 of d's radius from its centre (inside by the margin of
+// clearly_inside): 2e-13 of the radius further in than the circle.
+Vec2 pulled_inside(const Vec2& p, const Disk& d) {
+  const Vec2 offset = p - d.center;
+  const double norm = offset.norm();
+  if (norm == 0.0) return p;
+  return d.center + offset * (d.radius * (1.0 - 4e-13) / norm);
+}
+
+}  // namespace
+
 int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& sequence,
-                             const std::vector<Disk>& disks) {
+                             const std::vector<Disk>& disks, NudgeStep step) {
   int stuck = 0;
   for (std::size_t n = 1; n + 1 < points.size() && n < sequence.size(); ++n) {
     const Disk& a = disks[static_cast<std::size_t>(sequence[n - 1])];
     const Disk& b = disks[static_cast<std::size_t>(sequence[n])];
     Vec2& u = points[n];
+    if (clearly_inside(u, a) && clearly_inside(u, b)) continue;
+    const double reach = geometry::slack(std::max(a.radius, b.radius));
+    // A corner (on both circles up to rounding): pulled in by 2e-13 of a radius, decided in
+    // double arithmetic, where the lens is not too thin for it.
+    if (step == NudgeStep::Fast) {
+      Vec2 p = u;
+      for (int round = 0; round < 3; ++round) {
+        if (!clearly_inside(p, a)) p = pulled_inside(p, a);
+        if (!clearly_inside(p, b)) p = pulled_inside(p, b);
+      }
+      if (clearly_inside(p, a) && clearly_inside(p, b) && (p - u).norm() <= reach) {
+        u = p;
+        continue;
+      }
+    }
     auto inside_both = [&](const Vec2& p) {
       return geometry::in_closed_disk_exactly(p, a) && geometry::in_closed_disk_exactly(p, b);
     };
     if (inside_both(u)) continue;
-    const double reach = geometry::slack(std::max(a.radius, b.radius));
     // Tangent disks share one point: their touching point, where it is a double.
     const geometry::CircleIntersection touch = geometry::intersect_circles(a, b);
     if (touch.count == 1 && (touch.points[0] - u).norm() <= reach && inside_both(touch.points[0])) {

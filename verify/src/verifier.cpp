@@ -176,7 +176,12 @@ VerificationReport verify_scenario(const core::Scenario& scenario, const core::p
   core::paper::AlternatingOptions iteration = search.iteration;
   for (const auto& c : candidates) {
     const SequenceProblem problem = core::make_sequence_problem(scenario, c.sequence);
-    const core::paper::AlternatingResult path = core::paper::alternate_handovers(problem, iteration);
+    core::paper::AlternatingResult path = core::paper::alternate_handovers(problem, iteration);
+    if (c.sequence == report.plan.sequence) {
+      // The plan's own points, as reported (placed inside their disks by fill_path).
+      path.points = report.plan.waypoints;
+      path.length = core::polyline_length(path.points);
+    }
     report.sequences.push_back(verify_sequence(problem, c.sequence, path, solvers, options));
   }
   const SequenceVerification& best = report.sequences.front();

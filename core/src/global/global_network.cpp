@@ -178,7 +178,7 @@ void GlobalNetwork::associate(const std::vector<Vec2>& bends, const std::vector<
     cell = leg.cells.back();
   }
   points.push_back(bends.back());
-  (void)nudge_into_serving_disks(points, sequence, dec_.disks);
+  (void)nudge_into_serving_disks(points, sequence, dec_.disks, NudgeStep::Fast);
   Scenario speed_only;
   speed_only.uav = uav_;
   fill_path(result, speed_only, sequence, points);

@@ -130,6 +130,24 @@ Vec2 power_vertex(const Disk& a, const Disk& b, const Disk& c) {
   return a.center + y;
 }
 
+// A generous bound on the rounding error of power_vertex(a, b, c) (a thin triangle's vertex
+// is ill-conditioned), 1e-12 where eps would do; with max-norms, no square roots.
+double power_vertex_error(const Disk& a, const Disk& b, const Disk& c) {
+  const Vec2 u = b.center - a.center;
+  const Vec2 v = c.center - a.center;
+  const double nu = std::max(std::abs(u.x()), std::abs(u.y()));
+  const double nv = std::max(std::abs(v.x()), std::abs(v.y()));
+  const double ra2 = a.radius * a.radius;
+  const double alpha = 2.0 * nu * nu + ra2 + b.radius * b.radius;
+  const double beta = 2.0 * nv * nv + ra2 + c.radius * c.radius;
+  const double det = std::abs(cross(u, v));
+  const double coordinates = std::max({std::abs(a.center.x()), std::abs(a.center.y()), nu, nv});
+  const double numerator = 2.0 * (alpha * nv + beta * nu);
+  // The numerator's rounding over |det|, and det's own (relative eps |u| |v| / |det|) on top.
+  return det > 0.0 ? 1e-12 * (numerator / det * (1.0 + 2.0 * nu * nv / det) + coordinates)
+                   : std::numeric_limits<double>::infinity();
+}
+
 // 4 |power of the power vertex of (a, b, c)|^2-scaled: |N|^2 - 4 ra^2 det^2, whose sign is
 // that of the power (N = 2 det (vertex - a)); a polynomial in the input doubles.
 template <class NT>
@@ -149,18 +167,40 @@ NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c) {
   return nx * nx + ny * ny - NT(4) * ra2 * det * det;
 }
 
-// The exact side of the power vertex of three disks: -1 inside them, 0 on their three circles
-// (a point they all pass through), +1 outside. Intervals first, exact (Mpzf) where they cannot
-// decide.
-int power_vertex_side(const Disk& a, const Disk& b, const Disk& c) {
+// A bound on the magnitudes a polynomial's evaluation passes through: every operation on the
+// absolute values, with subtraction as addition. Evaluated in double, a polynomial of a dozen
+// operations errs by less than 1e-13 of this.
+struct Magnitude {
+  double v = 0.0;
+  explicit Magnitude(double x = 0.0) : v(std::abs(x)) {}
+  friend Magnitude operator+(Magnitude a, Magnitude b) { return Magnitude(a.v + b.v); }
+  friend Magnitude operator-(Magnitude a, Magnitude b) { return Magnitude(a.v + b.v); }
+  friend Magnitude operator*(Magnitude a, Magnitude b) { return Magnitude(a.v * b.v); }
+};
+
+// The sign of a polynomial fn(NT) in the input doubles: double arithmetic where it decides
+// (|value| above 1e-13 of the magnitude bound), else intervals, else exact (Mpzf).
+template <class Fn>
+int polynomial_sign(const Fn& fn) {
+  const double value = fn(0.0);
+  const double bound = 1e-13 * fn(Magnitude(0.0)).v;
+  if (std::isfinite(bound) && bound > 1e-290) {
+    if (value > bound) return 1;
+    if (value < -bound) return -1;
+  }
   {
     CGAL::Protect_FPU_rounding<true> upward;
-    const CGAL::Interval_nt_advanced v = scaled_vertex_power<CGAL::Interval_nt_advanced>(a, b, c);
+    const CGAL::Interval_nt_advanced v = fn(CGAL::Interval_nt_advanced(0));
     if (v.inf() > 0.0) return 1;
     if (v.sup() < 0.0) return -1;
   }
-  const CGAL::Mpzf v = scaled_vertex_power<CGAL::Mpzf>(a, b, c);
-  return CGAL::sign(v);
+  return CGAL::sign(fn(CGAL::Mpzf(0)));
+}
+
+// The exact side of the power vertex of three disks: -1 inside them, 0 on their three circles
+// (a point they all pass through), +1 outside.
+int power_vertex_side(const Disk& a, const Disk& b, const Disk& c) {
+  return polynomial_sign([&](auto zero) { return scaled_vertex_power<decltype(zero)>(a, b, c); });
 }
 
 // One end of a power edge: none (the edge is unbounded that way), or a power vertex inside
@@ -253,20 +293,13 @@ namespace {
 // Whether disk a lies in disk b (|ca - cb| + ra <= rb), exactly: intervals, then Mpzf.
 bool disk_inside(const Disk& a, const Disk& b) {
   if (a.radius > b.radius) return false;
-  auto gap = [&](auto zero) {
-    using NT = decltype(zero);
-    const NT dx = NT(a.center.x()) - NT(b.center.x());
-    const NT dy = NT(a.center.y()) - NT(b.center.y());
-    const NT dr = NT(b.radius) - NT(a.radius);
-    return dr * dr - dx * dx - dy * dy;  // >= 0 when inside (dr >= 0 above)
-  };
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    const CGAL::Interval_nt_advanced v = gap(CGAL::Interval_nt_advanced(0));
-    if (v.inf() >= 0.0) return true;
-    if (v.sup() < 0.0) return false;
-  }
-  return CGAL::sign(gap(CGAL::Mpzf(0))) >= 0;
+  return polynomial_sign([&](auto zero) {
+           using NT = decltype(zero);
+           const NT dx = NT(a.center.x()) - NT(b.center.x());
+           const NT dy = NT(a.center.y()) - NT(b.center.y());
+           const NT dr = NT(b.radius) - NT(a.radius);
+           return dr * dr - dx * dx - dy * dy;  // >= 0 when inside (dr >= 0 above)
+         }) >= 0;
 }
 
 // Whether site p lies on the power circle of face f (the two faces then share their power
@@ -329,18 +362,33 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   // Power vertices, once per class of faces with the same power vertex (four or more sites on
   // one power circle: CGAL's exact predicate), each classified exactly.
   std::vector<EdgeEnd> face_end;
+  std::vector<double> vertex_error;
   std::vector<int> face_class;
   if (rt.dimension() == 2) {
     face_end.reserve(rt.number_of_faces());
+    vertex_error.reserve(rt.number_of_faces());
     for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
       f->info().index = static_cast<int>(face_end.size());
-      face_end.emplace_back();
+      EdgeEnd e;
+      const Disk& a = disk_of(f->vertex(0));
+      const Disk& b = disk_of(f->vertex(1));
+      const Disk& c = disk_of(f->vertex(2));
+      e.point = power_vertex(a, b, c);
+      face_end.push_back(e);
+      vertex_error.push_back(power_vertex_error(a, b, c));
     }
     DisjointSets same_vertex(face_end.size());
     for (const typename Triangulation::Edge& e : rt.finite_edges()) {
       const typename Triangulation::Face_handle f = e.first;
       const typename Triangulation::Face_handle g = f->neighbor(e.second);
       if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
+      // Faces with one power vertex compute it to a few ulps of the same point: the exact
+      // predicate is asked only where the computed vertices are that close.
+      const auto kf = static_cast<std::size_t>(f->info().index);
+      const auto kg = static_cast<std::size_t>(g->info().index);
+      const Vec2 gap = face_end[kf].point - face_end[kg].point;
+      const double reach = vertex_error[kf] + vertex_error[kg];
+      if (std::abs(gap.x()) > reach || std::abs(gap.y()) > reach) continue;
       const auto& opposite = g->vertex(g->index(f))->point();
       if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
     }
@@ -361,7 +409,6 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       const Disk& a = disk_of(f->vertex(0));
       const Disk& b = disk_of(f->vertex(1));
       const Disk& c = disk_of(f->vertex(2));
-      e.point = power_vertex(a, b, c);
       const int side = power_vertex_side(a, b, c);
       e.inside = side < 0;
       e.on = side == 0;

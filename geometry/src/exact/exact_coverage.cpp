@@ -168,6 +168,19 @@ double violation_bound(const Vec2& p, const Vec2& q, std::span<const Disk> disks
 
 bool in_closed_disk_exactly(const Vec2& p, const Disk& d) {
   {
+    // Double arithmetic decides it when |p - c|^2 - r^2 is far from 0: its error is below
+    // 8 eps (|p - c|^2 + r^2), and the margin here is 1e-13 of that.
+    const double dx = p.x() - d.center.x();
+    const double dy = p.y() - d.center.y();
+    const double q = dx * dx + dy * dy;
+    const double r2 = d.radius * d.radius;
+    const double margin = 1e-13 * (q + r2);
+    if (std::isfinite(margin) && margin > 1e-290) {
+      if (q - r2 < -margin) return true;
+      if (q - r2 > margin) return false;
+    }
+  }
+  {
     CGAL::Protect_FPU_rounding<true> upward;
     const Interval e = CGAL::square(Interval(p.x()) - Interval(d.center.x())) +
                        CGAL::square(Interval(p.y()) - Interval(d.center.y())) - CGAL::square(Interval(d.radius));

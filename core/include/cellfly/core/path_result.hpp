@@ -27,8 +27,12 @@ void fill_path(PlanResult& result, const Scenario& scenario, const std::vector<i
 /// out is left for the callers' checks. Start and goal stay as given. Returns how many points
 /// no such move places (two disks tangent at a point that is not a double, or a point too far
 /// out): those keep their place.
+/// Least: every move is the least of those tried (ulps). Fast: a point not clearly inside
+/// both disks in double arithmetic is first pulled 2e-13 of a radius inside each circle, which
+/// needs no exact arithmetic (for `global`, whose paths bend at hundreds of corners).
+enum class NudgeStep { Least, Fast };
 int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& sequence,
-                             const std::vector<Disk>& disks);
+                             const std::vector<Disk>& disks, NudgeStep step = NudgeStep::Least);
 
 /// A PlanResult for an infeasible scenario.
 PlanResult infeasible_result(PlanStatus status, const std::string& method);
