@@ -13,7 +13,8 @@ LineCrossing line_crossing(const Vec2& m, const Vec2& f, double f_squared, doubl
   out.closest = -m.dot(f) / f_squared;
   const Vec2 foot = m + out.closest * f;
   out.foot_squared = foot.squaredNorm();
-  const double w = (radius - foot.norm()) * (radius + foot.norm());
+  const double distance = std::sqrt(out.foot_squared);
+  const double w = (radius - distance) * (radius + distance);
   if (w < 0.0) return out;
   out.meets = true;
   const double half = std::sqrt(w / f_squared);

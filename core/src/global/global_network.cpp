@@ -235,13 +235,12 @@ bool GlobalNetwork::legs_in_their_disks(const PlanResult& result) const {
 }
 
 PlanResult GlobalNetwork::exact_query(const Vec2& start, const Vec2& goal, QueryStats& st) const {
-  auto finish = [](PlanResult r) { return r; };
   const std::vector<int> start_cells = cells_at(start);
-  if (start_cells.empty()) return finish(infeasible_result(PlanStatus::StartUncovered, "global"));
+  if (start_cells.empty()) return infeasible_result(PlanStatus::StartUncovered, "global");
   const std::vector<int> goal_cells = cells_at(goal);
-  if (goal_cells.empty()) return finish(infeasible_result(PlanStatus::GoalUncovered, "global"));
+  if (goal_cells.empty()) return infeasible_result(PlanStatus::GoalUncovered, "global");
   if (component(start_cells.front()) != component(goal_cells.front())) {
-    return finish(infeasible_result(PlanStatus::Disconnected, "global"));
+    return infeasible_result(PlanStatus::Disconnected, "global");
   }
   PlanResult result;
   result.method = "global";
@@ -252,12 +251,12 @@ PlanResult GlobalNetwork::exact_query(const Vec2& start, const Vec2& goal, Query
   if (detail::walk_leg(dec_, first, start, goal, tol_, leg)) {
     st.straight = true;
     associate({start, goal}, start_cells, result);
-    return finish(result);
+    return result;
   }
 
   if (corners_) {
     associate(corner_path(start, goal, start_cells, goal_cells, st).bends, start_cells, result);
-    return finish(result);
+    return result;
   }
 
   detail::SearchInput in;
@@ -275,7 +274,7 @@ PlanResult GlobalNetwork::exact_query(const Vec2& start, const Vec2& goal, Query
   for (int c : in.start_cells) {
     if (std::find(in.goal_cells.begin(), in.goal_cells.end(), c) != in.goal_cells.end()) {
       associate({start, goal}, start_cells, result);  // one convex cell holds both
-      return finish(result);
+      return result;
     }
   }
   in.component = bridges_.component.data();
@@ -286,7 +285,7 @@ PlanResult GlobalNetwork::exact_query(const Vec2& start, const Vec2& goal, Query
     throw std::logic_error("global: the interval search missed a path between connected cells");
   }
   associate(path.bends, start_cells, result);
-  return finish(result);
+  return result;
 }
 
 namespace {

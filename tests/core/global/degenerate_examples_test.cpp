@@ -10,23 +10,13 @@
 #include "cellfly/core/global/global_network.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
 #include "cellfly/core/visibility/visibility_planner.hpp"
-#include "cellfly/geometry/exact_coverage.hpp"
+#include "support/exact_path_violation.hpp"
 #include "support/plan_invariants.hpp"
 
 namespace cellfly::core::global {
 namespace {
 
-// The largest violation of the exact coverage test over the path's segments against every
-// disk of the scenario (0 when each segment lies in the union, decided exactly).
-double exact_violation(const Scenario& sc, const PlanResult& r) {
-  const std::vector<Disk> disks = sc.disks();
-  double worst = 0.0;
-  for (std::size_t k = 0; k + 1 < r.waypoints.size(); ++k) {
-    const geometry::SegmentCoverage c = geometry::exact_segment_coverage(r.waypoints[k], r.waypoints[k + 1], disks);
-    if (!c.covered) worst = std::max(worst, std::max(c.max_violation_m, 1e-300));
-  }
-  return worst;
-}
+using cellfly::testing::exact_path_violation;
 
 Scenario scenario(const std::vector<Vec2>& centres, const std::vector<double>& radii, Vec2 start, Vec2 goal) {
   Scenario sc;
@@ -58,7 +48,9 @@ void expect_all_methods(const Scenario& sc, PlanStatus status, double length) {
     if (!r.feasible()) continue;
     EXPECT_NEAR(r.length, length, 1e-9 * length);
     EXPECT_EQ(cellfly::testing::plan_violation(sc, r), "");
-    if (r.feasible()) EXPECT_EQ(exact_violation(sc, r), 0.0) << "the path leaves the coverage";
+    if (r.feasible()) {
+      EXPECT_EQ(exact_path_violation(sc, r), 0.0) << "the path leaves the coverage";
+    }
   }
 }
 

@@ -14,23 +14,13 @@
 #include "cellfly/core/paper/paper_planner.hpp"
 #include "cellfly/core/visibility/visibility_planner.hpp"
 #include "support/degenerate_families.hpp"
-#include "cellfly/geometry/exact_coverage.hpp"
+#include "support/exact_path_violation.hpp"
 #include "support/plan_invariants.hpp"
 
 namespace cellfly::core::global {
 namespace {
 
-// The largest violation of the exact coverage test over the path's segments against every
-// disk of the scenario (0 when each segment lies in the union, decided exactly).
-double exact_violation(const Scenario& sc, const PlanResult& r) {
-  const std::vector<Disk> disks = sc.disks();
-  double worst = 0.0;
-  for (std::size_t k = 0; k + 1 < r.waypoints.size(); ++k) {
-    const geometry::SegmentCoverage c = geometry::exact_segment_coverage(r.waypoints[k], r.waypoints[k + 1], disks);
-    if (!c.covered) worst = std::max(worst, std::max(c.max_violation_m, 1e-300));
-  }
-  return worst;
-}
+using cellfly::testing::exact_path_violation;
 
 using cellfly::testing::degenerate_case;
 using cellfly::testing::DegenerateCase;
@@ -67,7 +57,7 @@ std::string disagreement(const Scenario& sc, const PlanResult& reference, const 
   if (!bad.empty()) why << name << ": " << bad << "; ";
   // Start and goal are exactly covered in these families, and every other point is the
   // method's: the path must lie in the union exactly.
-  if (const double v = exact_violation(sc, r); v > 0.0) why << name << " leaves the coverage by up to " << v << " m; ";
+  if (const double v = exact_path_violation(sc, r); v > 0.0) why << name << " leaves the coverage by up to " << v << " m; ";
   return why.str();
 }
 
