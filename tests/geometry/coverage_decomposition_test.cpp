@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -299,6 +300,53 @@ TEST(CoverageDecompositionProperty, DelaunayAndRegularTriangulationsAgree) {
         RC_ASSERT(b.isolated.back() == 1);
       },
       20261214, 200);
+}
+
+
+// Bitwise the same portals, cell rows and representatives.
+void expect_identical(const CoverageDecomposition& a, const CoverageDecomposition& b) {
+  RC_ASSERT(a.portals.size() == b.portals.size());
+  for (std::size_t k = 0; k < a.portals.size(); ++k) {
+    const Portal& p = a.portals[k];
+    const Portal& q = b.portals[k];
+    RC_ASSERT(p.cell_a == q.cell_a);
+    RC_ASSERT(p.cell_b == q.cell_b);
+    RC_ASSERT(p.end0 == q.end0);
+    RC_ASSERT(p.end1 == q.end1);
+    RC_ASSERT(p.corner0 == q.corner0);
+    RC_ASSERT(p.corner1 == q.corner1);
+    RC_ASSERT(p.vertex0 == q.vertex0);
+    RC_ASSERT(p.vertex1 == q.vertex1);
+  }
+  RC_ASSERT(a.representative == b.representative);
+  RC_ASSERT(a.has_cell == b.has_cell);
+  for (int c = 0; c < static_cast<int>(a.has_cell.size()); ++c) {
+    const auto ra = a.portals_of(c);
+    const auto rb = b.portals_of(c);
+    RC_ASSERT(std::vector<int>(ra.begin(), ra.end()) == std::vector<int>(rb.begin(), rb.end()));
+  }
+}
+
+// CGAL's triangulations visit their edges in an order that follows memory addresses; the
+// decomposition must not: the same disks, built with the heap laid out differently, give the
+// same decomposition bit for bit. Small integer grids make co-circular sites and nested disks
+// (removed from the triangulation, whose holes then have several fillings) common.
+TEST(CoverageDecompositionProperty, DoesNotDependOnTheHeapLayout) {
+  cellfly::testing::check_seeded(
+      [] {
+        const int n = *uniform_in(3, 30);
+        std::vector<Disk> disks;
+        for (int i = 0; i < n; ++i) {
+          disks.push_back({{static_cast<double>(*uniform_in(0, 12) * 100), static_cast<double>(*uniform_in(0, 12) * 100)},
+                           static_cast<double>(*uniform_in(1, 8) * 100)});
+        }
+        const CoverageDecomposition first = decompose_coverage(disks);
+        std::vector<std::unique_ptr<char[]>> clutter;
+        for (int k = 0; k < 64; ++k) clutter.push_back(std::make_unique<char[]>(static_cast<std::size_t>(*uniform_in(1, 20000))));
+        for (int k = 0; k < 64; k += 2) clutter[static_cast<std::size_t>(k)].reset();
+        expect_identical(first, decompose_coverage(disks));
+      },
+      20261219, 300);
 }
 
 }  // namespace

@@ -329,14 +329,24 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   // of it that only touches its neighbours (internal tangency: a single point) would split
   // the cells around it: it is left out, its neighbour standing for it.
   if (rt.dimension() >= 1 && !std::is_same_v<Triangulation, Delaunay>) {
-    std::vector<std::pair<typename Triangulation::Vertex_handle, int>> inside;
-    std::vector<char> marked(disks.size(), 0);
+    // The edges in the order of their stations: CGAL's order follows memory addresses, and
+    // the order of the removals below decides how a hole with co-circular sites is filled.
+    using Vertex = typename Triangulation::Vertex_handle;
+    std::vector<std::pair<Vertex, Vertex>> edges;
     for (const typename Triangulation::Edge& e : rt.finite_edges()) {
-      const typename Triangulation::Vertex_handle u = e.first->vertex(Triangulation::ccw(e.second));
-      const typename Triangulation::Vertex_handle w = e.first->vertex(Triangulation::cw(e.second));
-      // Every contained disk is marked, whatever the order of the edges (which follows memory
-      // addresses): a chain of containers ends at a disk that is in none, as equal disks have
-      // one representative already.
+      Vertex u = e.first->vertex(Triangulation::ccw(e.second));
+      Vertex w = e.first->vertex(Triangulation::cw(e.second));
+      if (u->info() > w->info()) std::swap(u, w);
+      edges.emplace_back(u, w);
+    }
+    std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) {
+      return std::pair{x.first->info(), x.second->info()} < std::pair{y.first->info(), y.second->info()};
+    });
+    std::vector<std::pair<Vertex, int>> inside;
+    std::vector<char> marked(disks.size(), 0);
+    for (const auto& [u, w] : edges) {
+      // Every contained disk is marked: a chain of containers ends at a disk that is in none,
+      // as equal disks have one representative already.
       for (const auto& [in, around] : {std::pair{u, w}, std::pair{w, u}}) {
         if (marked[static_cast<std::size_t>(in->info())] != 0) continue;
         if (disk_inside(disk_of(in), disk_of(around))) {
@@ -353,6 +363,7 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       }
       out.representative[static_cast<std::size_t>(v->info())] = rep;
     }
+    std::sort(inside.begin(), inside.end(), [](const auto& x, const auto& y) { return x.first->info() < y.first->info(); });
     for (const auto& [v, container] : inside) {
       (void)container;
       rt.remove(v);
