@@ -174,7 +174,8 @@ TEST(RigorousBracket, VerifySequenceOnRandomSequences) {
 // The verdict comes from the bracket: an optimal path closes it, a wrong corner is proved
 // suboptimal (a feasible shorter path), and a path off its lens is infeasible whatever its length.
 TEST(RigorousBracket, VerdictsFollowTheBracketAndFeasibility) {
-  const SequenceProblem turn{{0.0, -0.9}, {1.6, -0.9}, {{{0.0, 0.0}, 1.0}, {{1.6, 0.0}, 1.0}}};
+  // Radius 5 at (0,0), (8,0): the corners (4, +-3) are doubles.
+  const SequenceProblem turn{{0.0, -4.5}, {8.0, -4.5}, {{{0.0, 0.0}, 5.0}, {{8.0, 0.0}, 5.0}}};
   auto path_of = [](std::vector<Vec2> points) {
     core::paper::AlternatingResult r;
     r.points = std::move(points);
@@ -183,16 +184,19 @@ TEST(RigorousBracket, VerdictsFollowTheBracketAndFeasibility) {
   };
   const auto solvers = default_solvers();
   const SequenceVerification optimal =
-      verify_sequence(turn, {0, 1}, path_of({turn.start, {0.8, -0.6}, turn.goal}), solvers, {});
+      verify_sequence(turn, {0, 1}, path_of({turn.start, {4.0, -3.0}, turn.goal}), solvers, {});
   EXPECT_EQ(optimal.verdict, SequenceVerdict::OptimalForSequence);
   EXPECT_LE(optimal.certified_gap, 1e-9 * optimal.upper_bound);
   const SequenceVerification wrong =
-      verify_sequence(turn, {0, 1}, path_of({turn.start, {0.8, 0.6}, turn.goal}), solvers, {});
+      verify_sequence(turn, {0, 1}, path_of({turn.start, {4.0, 3.0}, turn.goal}), solvers, {});
   EXPECT_EQ(wrong.verdict, SequenceVerdict::Suboptimal);
   const SequenceVerification outside =
-      verify_sequence(turn, {0, 1}, path_of({turn.start, {0.8, -0.7}, turn.goal}), solvers, {});
+      verify_sequence(turn, {0, 1}, path_of({turn.start, {4.0, -3.5}, turn.goal}), solvers, {});
   EXPECT_FALSE(outside.feasible);
   EXPECT_EQ(outside.verdict, SequenceVerdict::InfeasiblePath);
+  // |(4, -3.5)| - 5 = sqrt(28.25) - 5 from both disks, bounded from above.
+  EXPECT_GE(outside.max_violation_m, std::sqrt(28.25) - 5.0);
+  EXPECT_LE(outside.max_violation_m, std::sqrt(28.25) - 5.0 + 1e-14);
 }
 
 // verify_plan verifies another method's own sequence and path; a plan not in association form

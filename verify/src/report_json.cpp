@@ -1,5 +1,6 @@
 #include "cellfly/verify/report_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -90,22 +91,22 @@ json report_to_json(const VerificationReport& report, const core::Scenario& scen
     s["upper_bound"] = v.upper_bound;
     s["certified_gap"] = number_or_null(v.certified_gap);
     s["relative_gap"] = number_or_null(v.relative_gap);
-    // exact: decided on the doubles, within the certificate tolerance
+    // exact: decided on the doubles, no tolerance (the violation bound is rigorous)
     s["feasible"] = v.feasible;
-    s["strictly_inside"] = v.strictly_inside;
+    s["max_violation_m"] = v.max_violation_m;
     s["exact"] = {{"feasible", v.feasible},
-                  {"strictly_inside", v.strictly_inside},
                   {"endpoints", v.planner_certificate.endpoints ? "pass" : "fail"},
-                  {"handover_regions", verdict_word(v.planner_certificate.handover_regions)},
-                  {"inside", verdict_word(v.planner_certificate.inside)},
-                  {"position_tolerance", {{"relative", tolerance.relative}, {"absolute_m", tolerance.absolute}}}};
+                  {"max_violation_m", v.max_violation_m}};
     s["rigorous"] = {{"lower_bound", number_or_null(v.lower_bound)},
                      {"upper_bound", v.upper_bound},
                      {"certified_gap", number_or_null(v.certified_gap)},
                      {"relative_gap", number_or_null(v.relative_gap)},
                      {"optimality_tolerance", options.optimality_tolerance}};
     // numerical checks with their tolerances: never part of the verdict
-    s["checks"] = {{"proposition1", verdict_word(v.planner_certificate.proposition1)},
+    s["checks"] = {{"within_tolerance", v.within_tolerance},
+                   {"handover_regions", verdict_word(v.planner_certificate.handover_regions)},
+                   {"inside", verdict_word(v.planner_certificate.inside)},
+                   {"proposition1", verdict_word(v.planner_certificate.proposition1)},
                    {"proposition1_locates_bend", verdict_word(v.planner_certificate.proposition1_bend)},
                    {"kkt", verdict_word(v.planner_certificate.kkt)},
                    {"position_tolerance", {{"relative", tolerance.relative}, {"absolute_m", tolerance.absolute}}},
@@ -144,10 +145,27 @@ std::string report_table(const VerificationReport& report, const core::Scenario&
     std::ostringstream gap;
     gap << std::scientific << std::setprecision(2) << v.certified_gap;
     const std::string checks = std::string(c.proposition1.pass ? "pass" : "FAIL") + " " + (c.kkt.pass ? "pass" : "FAIL");
-    os << std::setw(4) << i << "| " << std::setw(9) << (v.feasible ? "yes" : "NO") << "| " << std::setw(13)
+    std::ostringstream feasible;
+    if (v.feasible) {
+      feasible << "yes";
+    } else if (!c.endpoints) {
+      feasible << "NO (ends)";
+    } else {
+      feasible << "NO " << std::scientific << std::setprecision(0) << v.max_violation_m;
+    }
+    os << std::setw(4) << i << "| " << std::setw(9) << feasible.str() << "| " << std::setw(13)
        << v.lower_bound << std::setw(15) << v.upper_bound << std::setw(14) << gap.str() << "| " << std::setw(12)
        << v.optimum << std::setw(10) << checks << std::setw(6) << (v.solvers_agree ? "yes" : "NO") << "| "
        << to_string(v.verdict) << "\n";
+  }
+  const bool flat_checks = std::any_of(report.sequences.begin(), report.sequences.end(), [](const SequenceVerification& v) {
+    return v.verdict == SequenceVerdict::OptimalForSequence &&
+           !(v.planner_certificate.proposition1.pass && v.planner_certificate.kkt.pass);
+  });
+  if (flat_checks) {
+    os << "\nP or K fails on a row whose bracket closes: its length is proved optimal to the gap, but its\n"
+          "handover points are further than the position tolerance from the stationary point (the length\n"
+          "changes only to second order there); the distances are in the JSON's certificates.details\n";
   }
   if (std::isfinite(report.global_lower_bound)) {
     os << "\nover all sequences: rigorous lower bound " << report.global_lower_bound << " m; "
@@ -160,7 +178,8 @@ std::string report_table(const VerificationReport& report, const core::Scenario&
   const geometry::CertificateTolerance& t = options.certificate_tolerance;
   std::ostringstream tol;
   tol << std::defaultfloat << "relative " << t.relative << " + " << t.absolute << " m";
-  os << "\nexact: feasibility decided exactly on the doubles, positions within " << tol.str() << "\n"
+  os << "\nexact: every leg in its closed disk, decided exactly on the doubles with no tolerance; where it\n"
+     << "  is not, NO with a rigorous bound on the distance (m) of the worst point from its disk\n"
      << "rigorous: lower bound <= optimum for the sequence <= upper bound (the path's length rounded up);\n"
      << "  optimal-for-sequence iff feasible and gap <= " << std::defaultfloat << options.optimality_tolerance
      << " x upper bound\n"

@@ -1,5 +1,7 @@
 #include "cellfly/verify/verifier.hpp"
 
+#include <CGAL/Interval_nt.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,15 +61,34 @@ std::string_view to_string(SequenceVerdict verdict) {
 
 namespace {
 
-// Feasibility as decided exactly by the certificates (within the certificate tolerance).
-bool feasible_by_certificate(const geometry::PathCertificate& c) {
-  return c.endpoints && c.handover_regions.pass && c.inside.pass;
+// Feasibility decided exactly on the doubles, with no tolerance: the endpoints are the
+// problem's, and both ends of every leg lie in the leg's closed disk (so, by convexity, does
+// the whole leg).
+bool exactly_feasible(const geometry::PathCertificate& c) {
+  return c.endpoints && !c.legs.empty() &&
+         std::all_of(c.legs.begin(), c.legs.end(),
+                     [](const geometry::SegmentCheck& l) { return l.from.exactly_inside && l.to.exactly_inside; });
 }
 
-bool strictly_inside(const geometry::PathCertificate& c) {
-  if (!feasible_by_certificate(c)) return false;
-  return std::all_of(c.legs.begin(), c.legs.end(),
-                     [](const geometry::SegmentCheck& l) { return l.from.exactly_inside && l.to.exactly_inside; });
+// A rigorous upper bound (upward rounding) on how far the points outside their legs' disks lie
+// from them; 0 when none is outside.
+double max_violation(const SequenceProblem& problem, const std::vector<Vec2>& points,
+                     const geometry::PathCertificate& c) {
+  using I = CGAL::Interval_nt<false>;
+  CGAL::Protect_FPU_rounding<true> upward;
+  double worst = 0.0;
+  for (std::size_t n = 0; n < c.legs.size() && n + 1 < points.size(); ++n) {
+    const geometry::Disk& d = problem.disks[n];
+    const std::pair<const Vec2*, bool> ends[] = {{&points[n], c.legs[n].from.exactly_inside},
+                                                 {&points[n + 1], c.legs[n].to.exactly_inside}};
+    for (const auto& [p, inside] : ends) {
+      if (inside) continue;
+      const I e = CGAL::sqrt(CGAL::square(I(p->x()) - I(d.center.x())) + CGAL::square(I(p->y()) - I(d.center.y()))) -
+                  I(d.radius);
+      worst = std::max(worst, e.sup());
+    }
+  }
+  return worst;
 }
 
 }  // namespace
@@ -121,8 +142,10 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
 
   v.planner_certificate = geometry::certify_path(problem.start, problem.goal, problem.disks, planner.points,
                                                  options.certificate_tolerance);
-  v.feasible = feasible_by_certificate(v.planner_certificate);
-  v.strictly_inside = strictly_inside(v.planner_certificate);
+  v.feasible = exactly_feasible(v.planner_certificate);
+  v.max_violation_m = v.feasible ? 0.0 : max_violation(problem, planner.points, v.planner_certificate);
+  v.within_tolerance = v.planner_certificate.endpoints && v.planner_certificate.handover_regions.pass &&
+                       v.planner_certificate.inside.pass;
   const geometry::LengthEnclosure length = geometry::polyline_length_enclosure(planner.points);
   v.upper_bound = length.upper;
   {
@@ -134,10 +157,16 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
 
   v.optimum_upper = std::numeric_limits<double>::infinity();
   if (!v.solutions.empty() && v.solutions.front().points.size() == legs + 1) {
-    v.optimum_certificate = geometry::certify_path(problem.start, problem.goal, problem.disks,
-                                                   v.solutions.front().points, options.certificate_tolerance);
-    v.optimum_feasible = feasible_by_certificate(v.optimum_certificate);
-    v.optimum_upper = geometry::polyline_length_enclosure(v.solutions.front().points).upper;
+    // The reference path proves a shorter length only where it is feasible exactly: its
+    // handover points are first moved into both their disks by the least steps that do it.
+    std::vector<Vec2> reference = v.solutions.front().points;
+    std::vector<int> serving(legs);
+    std::iota(serving.begin(), serving.end(), 0);
+    core::nudge_into_serving_disks(reference, serving, problem.disks);
+    v.optimum_certificate = geometry::certify_path(problem.start, problem.goal, problem.disks, reference,
+                                                   options.certificate_tolerance);
+    v.optimum_feasible = exactly_feasible(v.optimum_certificate);
+    v.optimum_upper = geometry::polyline_length_enclosure(reference).upper;
   }
   const double tol = options.optimality_tolerance;
   if (!v.feasible) {
@@ -180,8 +209,14 @@ VerificationReport verify_scenario(const core::Scenario& scenario, const core::p
     if (c.sequence == report.plan.sequence) {
       // The plan's own points, as reported (placed inside their disks by fill_path).
       path.points = report.plan.waypoints;
-      path.length = core::polyline_length(path.points);
+    } else {
+      // As fill_path places the chosen sequence's: each handover point moved into both its
+      // disks by the least steps that do it, where the iteration left it an ulp outside.
+      std::vector<int> serving(c.sequence.size());
+      std::iota(serving.begin(), serving.end(), 0);
+      core::nudge_into_serving_disks(path.points, serving, problem.disks);
     }
+    path.length = core::polyline_length(path.points);
     report.sequences.push_back(verify_sequence(problem, c.sequence, path, solvers, options));
   }
   const SequenceVerification& best = report.sequences.front();

@@ -51,10 +51,10 @@ struct SequenceVerification {
   std::vector<SequenceSolution> solutions;  ///< one per solver, in default_solvers() order
   double optimum = 0.0;                     ///< the reference solver's length (numerical)
 
-  // -- exact: decided on the doubles (CGAL), within the certificate tolerance
-  bool feasible = false;          ///< endpoints, handover regions and legs in their disks pass
-  bool strictly_inside = false;   ///< every point in its disks with no tolerance
-  bool optimum_feasible = false;  ///< the same decision on the reference solver's path
+  // -- exact: decided on the doubles (CGAL), no tolerance
+  bool feasible = false;          ///< the endpoints are the problem's and every leg lies in its closed disk
+  bool optimum_feasible = false;  ///< the same decision on the reference solver's path (moved inside by ulps)
+  double max_violation_m = 0.0;   ///< rigorous upper bound on how far points lie outside their disks (0 if feasible)
 
   // -- rigorous: directed rounding
   std::vector<Vec2> dual;          ///< y_1..y_N certifying lower_bound
@@ -67,6 +67,7 @@ struct SequenceVerification {
   // -- numerical checks (tolerances in options)
   double solver_spread = 0.0;                     ///< largest relative difference between solvers
   bool solvers_agree = true;                      ///< solver_spread <= agreement_tolerance
+  bool within_tolerance = false;                  ///< endpoints, regions and legs pass within the position tolerance
   geometry::PathCertificate planner_certificate;  ///< on the verified path (Proposition 1, KKT checks)
   geometry::PathCertificate optimum_certificate;  ///< on the reference optimum's path
   SequenceVerdict verdict = SequenceVerdict::Unproved;
