@@ -76,6 +76,10 @@ nlohmann::json to_json(const verify::TrajectoryCheck& c, const core::Scenario& s
     doc["optimum"] = {{"method", "global"},
                       {"length", c.optimum->length},
                       {"lower_bound", optional(c.optimum->lower_bound)},
+                      {"lower_bound_note", c.optimum->lower_bound_note},
+                      {"upper_bound", c.optimum->upper_bound},
+                      {"feasible", c.optimum->feasible},
+                      {"proved", c.optimum->proved},
                       {"sequence", ids(sc, c.optimum->sequence)},
                       {"waypoints", points(c.optimum->waypoints)}};
   } else {
@@ -119,6 +123,15 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
       os << *c.gap << "\n";
     } else {
       os << "- (zero-length optimum)\n";
+    }
+    if (c.optimum->proved) {
+      os << "optimum proved: no path in the coverage is shorter than " << std::setprecision(17) << *c.optimum->lower_bound
+         << " m, its path is covered (exact) and at most " << c.optimum->upper_bound << " m long\n"
+         << std::setprecision(9);
+    } else if (c.optimum->lower_bound) {
+      os << "optimum not proved: lower bound " << *c.optimum->lower_bound << " m over all sequences\n";
+    } else {
+      os << "optimum not proved: " << c.optimum->lower_bound_note << "\n";
     }
   } else {
     os << "optimum: none (" << c.optimum_status << ")\n";

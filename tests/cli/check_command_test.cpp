@@ -42,8 +42,12 @@ TEST(CheckCommand, StraightLineLeavesTheCoverage) {
   EXPECT_EQ(doc["legs"][0]["station"], "A");
   EXPECT_TRUE(doc["legs"][1]["station"].is_null());
   EXPECT_EQ(doc["legs"][2]["station"], "B");
-  EXPECT_GT(doc["optimum"]["length"].get<double>(), 1400.0);
-  EXPECT_TRUE(doc["optimum"]["lower_bound"].is_null());
+  // Round through C by the lens corners (400, 300) and (1000, 300): 500 + 600 + 500 m, proved.
+  EXPECT_NEAR(doc["optimum"]["length"].get<double>(), 1600.0, 1e-9);
+  EXPECT_LE(doc["optimum"]["lower_bound"].get<double>(), 1600.0);
+  EXPECT_GE(doc["optimum"]["upper_bound"].get<double>(), 1600.0);
+  EXPECT_TRUE(doc["optimum"]["proved"].get<bool>());
+  EXPECT_NE(r.err.find("optimum proved"), std::string::npos) << r.err;
   EXPECT_TRUE(doc["sequence_optimum"].is_null());
   const std::string svg = read_file(dir.path() / "c.svg");
   EXPECT_NE(svg.find("#ff00ff"), std::string::npos);  // the uncovered stretch is highlighted

@@ -48,10 +48,15 @@ TEST(CheckTrajectory, StraightLineLeavingTheCoverage) {
   EXPECT_EQ(c.legs[2].station, 2);
   EXPECT_NEAR(c.legs[0].length, 500.0, 1e-9);
   EXPECT_TRUE(c.handovers.empty());
-  // The optimum goes round through C, so it is longer than the straight line.
+  // The optimum goes round through C, by the lens corners (400, 300) and (1000, 300) (each on
+  // two circles: 400^2 + 300^2 = 300^2 + 400^2 = 500^2): 500 + 600 + 500 = 1600 m, proved by the
+  // search over sequences.
   ASSERT_TRUE(c.optimum.has_value());
-  EXPECT_GT(c.optimum->length, 1400.0);
-  EXPECT_FALSE(c.optimum->lower_bound.has_value());
+  EXPECT_NEAR(c.optimum->length, 1600.0, 1e-9);
+  ASSERT_TRUE(c.optimum->lower_bound.has_value()) << c.optimum->lower_bound_note;
+  EXPECT_LE(*c.optimum->lower_bound, 1600.0);
+  EXPECT_GE(*c.optimum->lower_bound, 1600.0 * (1.0 - 1e-9));
+  EXPECT_TRUE(c.optimum->proved);
   ASSERT_TRUE(c.gap.has_value());
   EXPECT_LT(*c.gap, 0.0);
   EXPECT_TRUE(c.warnings.empty());
@@ -95,6 +100,14 @@ TEST(CheckTrajectory, TheOptimumsOwnPath) {
   EXPECT_LT(std::abs(*c.gap), 1e-9);
   ASSERT_TRUE(c.sequence_optimum.has_value());
   EXPECT_NEAR(c.sequence_optimum->length, opt.length, 1e-6 * opt.length);
+  // Eight stations: the search over sequences bounds every covered path, and the bracket
+  // closes on global's own path.
+  ASSERT_TRUE(c.optimum.has_value());
+  ASSERT_TRUE(c.optimum->lower_bound.has_value()) << c.optimum->lower_bound_note;
+  EXPECT_LE(*c.optimum->lower_bound, opt.length);
+  EXPECT_GE(c.optimum->upper_bound, opt.length);
+  EXPECT_TRUE(c.optimum->feasible);
+  EXPECT_TRUE(c.optimum->proved);
 }
 
 // Two stations of radius 500 at (0, 0) and (800, 0), start (-300, 0), goal (1100, 0): the path

@@ -11,6 +11,7 @@
 #include "cellfly/core/sequence_problem.hpp"
 #include "cellfly/geometry/exact_coverage.hpp"
 #include "cellfly/geometry/length_bounds.hpp"
+#include "cellfly/verify/bound_over_sequences.hpp"
 
 namespace cellfly::verify {
 
@@ -131,6 +132,20 @@ std::vector<int> candidate_disks(const PreparedNetwork& net, const Vec2& p, cons
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+// The verdict's tolerance on the bracket of the optimum, as verify's (VerifyOptions).
+constexpr double kOptimalityTolerance = 1e-9;
+
+// Whether every segment of the polyline lies in the union of the closed disks, decided exactly.
+bool polyline_covered(const PreparedNetwork& net, const std::vector<Vec2>& points) {
+  std::vector<Disk> near;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    near.clear();
+    for (int k : candidate_disks(net, points[i], points[i + 1])) near.push_back(net.disks()[static_cast<std::size_t>(k)]);
+    if (!geometry::exact_segment_coverage(points[i], points[i + 1], near).uncovered.empty()) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -293,7 +308,21 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
   const core::PlanResult opt = net.network().query(w.front(), w.back());
   out.optimum_status = std::string(core::to_string(opt.status));
   if (opt.feasible()) {
-    out.optimum = OptimumCheck{opt.length, std::nullopt, opt.waypoints, opt.sequence};
+    OptimumCheck best;
+    best.length = opt.length;
+    best.waypoints = opt.waypoints;
+    best.sequence = opt.sequence;
+    best.upper_bound = geometry::polyline_length_bounds(opt.waypoints)[1];
+    best.feasible = polyline_covered(net, opt.waypoints);
+    core::Scenario between = sc;
+    between.start = w.front();
+    between.goal = w.back();
+    const SequencesBound bound = lower_bound_over_sequences(between, {}, {opt.sequence});
+    best.lower_bound = bound.lower_bound;
+    best.lower_bound_note = bound.note;
+    best.proved = best.feasible && bound.lower_bound &&
+                  best.upper_bound - *bound.lower_bound <= kOptimalityTolerance * best.upper_bound;
+    out.optimum = std::move(best);
     if (opt.length > 0.0) out.gap = (out.length - opt.length) / opt.length;
   }
 

@@ -55,6 +55,9 @@ class Search {
 
   SequenceSearchResult run() {
     if (options_.branch_and_bound) {
+      for (const std::vector<int>& sequence : options_.first_sequences) {
+        if (is_candidate(sequence)) evaluate(sequence);
+      }
       if (options_.optimum_floor) seed_with_union_optimum();
       best_first();
     } else {

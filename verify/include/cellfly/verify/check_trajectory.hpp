@@ -74,9 +74,15 @@ struct HandoverPoint {
 /// The shortest path between the trajectory's own end points (the `global` method).
 struct OptimumCheck {
   double length = 0.0;
-  /// None: `global` is exact but gives no certified bound of its own; its length is the
-  /// optimum up to floating-point rounding.
+  /// Proved: no path between the end points in the coverage is shorter
+  /// (lower_bound_over_sequences, for networks within its budget); none otherwise, `global`
+  /// giving no bound of its own.
   std::optional<double> lower_bound;
+  std::string lower_bound_note;  ///< why there is no lower_bound, when there is none
+  double upper_bound = 0.0;      ///< the optimum's path length rounded up
+  bool feasible = false;         ///< exact: the optimum's path lies in the coverage
+  /// feasible, and upper_bound - lower_bound <= 1e-9 upper_bound: the optimum, proved
+  bool proved = false;
   std::vector<Vec2> waypoints;
   std::vector<int> sequence;
 };

@@ -18,6 +18,9 @@ struct SequenceSearchOptions {
   /// visibility method) and evaluate that path's own association sequence first: no sequence
   /// is shorter than the union's optimum, so the search stops once the incumbent reaches it.
   bool optimum_floor = true;
+  /// Sequences evaluated first, as incumbents (those that are not simple U0 -> UF paths of the
+  /// graph are skipped); they only prune, so pruned_bound stays a proved bound.
+  std::vector<std::vector<int>> first_sequences;
 };
 
 struct EvaluatedSequence {
