@@ -57,6 +57,30 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
     out.relation = CircleRelation::Nested;
     return out;
   }
+  const Vec2 dir = delta / d;
+  const Vec2 left(-dir.y(), dir.x());
+  // A thick lens: (ra + rb)^2 - d^2 and d^2 - (ra - rb)^2 in plain doubles are each above 2^40
+  // times a bound on their rounding (of the squares, and of d through the rounded centre
+  // difference, up to an ulp of the coordinates), so h from their product (Heron) is accurate
+  // to about 1e-12 relative; the circles cross.
+  {
+    const double sum = ra + rb;
+    const double d2 = delta.squaredNorm();
+    const double outer = sum * sum - d2;
+    const double inner = d2 - (ra - rb) * (ra - rb);
+    const double coordinates = std::max({std::abs(a.center.x()), std::abs(a.center.y()), std::abs(b.center.x()),
+                                         std::abs(b.center.y())});
+    const double rounding = 0x1p-52 * (sum * sum + 4.0 * d2 + 4.0 * d * coordinates);
+    if (outer > 0x1p40 * rounding && inner > 0x1p40 * rounding) {
+      const double h = std::sqrt(outer * inner) / (2.0 * d);
+      const Vec2 foot = a.center + dir * ((d2 + (ra - rb) * sum) / (2.0 * d));
+      out.relation = CircleRelation::Crossing;
+      out.count = 2;
+      out.points[0] = foot + left * h;
+      out.points[1] = foot - left * h;
+      return out;
+    }
+  }
   // (ra + rb)^2 - d^2 and d^2 - (ra - rb)^2, each nearly exact (the centre differences and the
   // radii sums in double-double): their signs tell crossing from tangent, and their product is
   // 4 d^2 h^2 (Heron), so a lens thinner than the tolerance keeps its true half-height h.
@@ -65,7 +89,6 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
   const Wide d2 = add(square(dx), square(dy));
   const double outer = value(add(square(two_sum(ra, rb)), negate(d2)));
   const double inner = value(add(d2, negate(square(two_sum(ra, -rb)))));
-  const Vec2 dir = delta / d;
   const double scale = std::max({std::abs(a.center.x()), std::abs(a.center.y()), std::abs(b.center.x()),
                                  std::abs(b.center.y()), ra, rb});
   const double h = outer > 0.0 && inner > 0.0 ? std::sqrt(outer * inner) / (2.0 * d) : 0.0;
@@ -96,7 +119,6 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
   }
   const double x = (value(d2) + (ra - rb) * (ra + rb)) / (2.0 * d);
   const Vec2 foot = a.center + dir * x;
-  const Vec2 left(-dir.y(), dir.x());
   out.relation = CircleRelation::Crossing;
   out.count = 2;
   out.points[0] = foot + left * h;

@@ -148,14 +148,39 @@ double power_vertex_error(const Disk& a, const Disk& b, const Disk& c) {
                    : std::numeric_limits<double>::infinity();
 }
 
+// A bound on the magnitudes a polynomial's evaluation passes through: every operation on the
+// absolute values, with subtraction as addition. Evaluated in double, a polynomial of a dozen
+// operations errs by less than 1e-13 of this. The double value is carried along in the same pass.
+struct Magnitude {
+  double value = 0.0;
+  double v = 0.0;
+  explicit Magnitude(double x = 0.0) : value(x), v(std::abs(x)) {}
+  Magnitude(double x, double m) : value(x), v(m) {}
+  friend Magnitude operator+(Magnitude a, Magnitude b) { return {a.value + b.value, a.v + b.v}; }
+  friend Magnitude operator-(Magnitude a, Magnitude b) { return {a.value - b.value, a.v + b.v}; }
+  friend Magnitude operator*(Magnitude a, Magnitude b) { return {a.value * b.value, a.v * b.v}; }
+};
+
+// x - y in NT. The magnitude bound starts from the rounded difference itself rather than from
+// |x| + |y|: the subtraction's relative error is one more operation's, which the bound's
+// factor covers, and far from the origin |x| + |y| would swamp every local difference.
+template <class NT>
+NT difference(double x, double y) {
+  return NT(x) - NT(y);
+}
+template <>
+Magnitude difference<Magnitude>(double x, double y) {
+  return Magnitude(x - y);
+}
+
 // 4 |power of the power vertex of (a, b, c)|^2-scaled: |N|^2 - 4 ra^2 det^2, whose sign is
 // that of the power (N = 2 det (vertex - a)); a polynomial in the input doubles.
 template <class NT>
 NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c) {
-  const NT ux = NT(b.center.x()) - NT(a.center.x());
-  const NT uy = NT(b.center.y()) - NT(a.center.y());
-  const NT vx = NT(c.center.x()) - NT(a.center.x());
-  const NT vy = NT(c.center.y()) - NT(a.center.y());
+  const NT ux = difference<NT>(b.center.x(), a.center.x());
+  const NT uy = difference<NT>(b.center.y(), a.center.y());
+  const NT vx = difference<NT>(c.center.x(), a.center.x());
+  const NT vy = difference<NT>(c.center.y(), a.center.y());
   // The weights as the triangulation has them (r * r rounded), so that this classification and
   // the triangulation's grouping of faces speak of the same power diagram.
   const NT ra2 = NT(a.radius * a.radius);
@@ -167,23 +192,13 @@ NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c) {
   return nx * nx + ny * ny - NT(4) * ra2 * det * det;
 }
 
-// A bound on the magnitudes a polynomial's evaluation passes through: every operation on the
-// absolute values, with subtraction as addition. Evaluated in double, a polynomial of a dozen
-// operations errs by less than 1e-13 of this.
-struct Magnitude {
-  double v = 0.0;
-  explicit Magnitude(double x = 0.0) : v(std::abs(x)) {}
-  friend Magnitude operator+(Magnitude a, Magnitude b) { return Magnitude(a.v + b.v); }
-  friend Magnitude operator-(Magnitude a, Magnitude b) { return Magnitude(a.v + b.v); }
-  friend Magnitude operator*(Magnitude a, Magnitude b) { return Magnitude(a.v * b.v); }
-};
-
 // The sign of a polynomial fn(NT) in the input doubles: double arithmetic where it decides
 // (|value| above 1e-13 of the magnitude bound), else intervals, else exact (Mpzf).
 template <class Fn>
 int polynomial_sign(const Fn& fn) {
-  const double value = fn(0.0);
-  const double bound = 1e-13 * fn(Magnitude(0.0)).v;
+  const Magnitude m = fn(Magnitude(0.0));
+  const double value = m.value;
+  const double bound = 1e-13 * m.v;
   if (std::isfinite(bound) && bound > 1e-290) {
     if (value > bound) return 1;
     if (value < -bound) return -1;
@@ -295,9 +310,9 @@ bool disk_inside(const Disk& a, const Disk& b) {
   if (a.radius > b.radius) return false;
   return polynomial_sign([&](auto zero) {
            using NT = decltype(zero);
-           const NT dx = NT(a.center.x()) - NT(b.center.x());
-           const NT dy = NT(a.center.y()) - NT(b.center.y());
-           const NT dr = NT(b.radius) - NT(a.radius);
+           const NT dx = difference<NT>(a.center.x(), b.center.x());
+           const NT dy = difference<NT>(a.center.y(), b.center.y());
+           const NT dr = difference<NT>(b.radius, a.radius);
            return dr * dr - dx * dx - dy * dy;  // >= 0 when inside (dr >= 0 above)
          }) >= 0;
 }
@@ -309,6 +324,25 @@ bool on_power_circle(const Regular& rt, Regular::Face_handle f, const Regular::W
 }
 bool on_power_circle(const Delaunay& dt, Delaunay::Face_handle f, const Delaunay::Point& p) {
   return dt.side_of_oriented_circle(f, p) == CGAL::ON_ORIENTED_BOUNDARY;
+}
+
+// Sorts (key, value) pairs by key = (lower station << 32) | higher station, stations < n: by
+// buckets of the lower station (linear time), then by the higher within each bucket (a few
+// edges of one vertex).
+template <class Value>
+void sort_by_key(std::vector<std::pair<std::uint64_t, Value>>& items, std::size_t n) {
+  std::vector<std::size_t> start(n + 1, 0);
+  for (const auto& item : items) ++start[(item.first >> 32) + 1];
+  for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+  std::vector<std::pair<std::uint64_t, Value>> sorted(items.size());
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (auto& item : items) sorted[fill[item.first >> 32]++] = std::move(item);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto first = sorted.begin() + static_cast<std::ptrdiff_t>(start[k]);
+    const auto last = sorted.begin() + static_cast<std::ptrdiff_t>(start[k + 1]);
+    std::sort(first, last, [](const auto& x, const auto& y) { return x.first < y.first; });
+  }
+  items = std::move(sorted);
 }
 
 // The portals, rows and cells of `out` (whose disks and representatives are set) from the
@@ -370,6 +404,22 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
     }
   }
 
+  // Edges in a canonical order and direction (lower station first). CGAL reports each edge
+  // from the face of lower address, so its own order and direction depend on the memory
+  // layout, and with them the portals' numbering and the last bits of their ends.
+  auto stations_of = [](const typename Triangulation::Edge& e) {
+    return std::make_pair(e.first->vertex(Triangulation::ccw(e.second))->info(), e.first->vertex(Triangulation::cw(e.second))->info());
+  };
+  // Each pair of stations has at most one edge: sort by the pair, read once per edge.
+  std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>> keyed;
+  keyed.reserve(3 * sites.size());
+  for (const typename Triangulation::Edge& e : rt.finite_edges()) {
+    const auto [a, b] = stations_of(e);
+    keyed.emplace_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
+                           static_cast<std::uint32_t>(std::max(a, b)),
+                       e);
+  }
+  sort_by_key(keyed, disks.size());
   // Power vertices, once per class of faces with the same power vertex (four or more sites on
   // one power circle: CGAL's exact predicate), each classified exactly.
   std::vector<EdgeEnd> face_end;
@@ -389,7 +439,7 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       vertex_error.push_back(power_vertex_error(a, b, c));
     }
     DisjointSets same_vertex(face_end.size());
-    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
+    for (const auto& [key, e] : keyed) {
       const typename Triangulation::Face_handle f = e.first;
       const typename Triangulation::Face_handle g = f->neighbor(e.second);
       if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
@@ -430,23 +480,8 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
                              : face_end[static_cast<std::size_t>(face_class[static_cast<std::size_t>(f->info().index)])];
   };
 
-  // Edges in a canonical order and direction (lower station first). CGAL reports each edge
-  // from the face of lower address, so its own order and direction depend on the memory
-  // layout, and with them the portals' numbering and the last bits of their ends.
-  auto stations_of = [](const typename Triangulation::Edge& e) {
-    return std::make_pair(e.first->vertex(Triangulation::ccw(e.second))->info(), e.first->vertex(Triangulation::cw(e.second))->info());
-  };
-  // Each pair of stations has at most one edge: sort by the pair, read once per edge.
-  std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>> keyed;
-  keyed.reserve(3 * sites.size());
-  for (const typename Triangulation::Edge& e : rt.finite_edges()) {
-    const auto [a, b] = stations_of(e);
-    keyed.emplace_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
-                           static_cast<std::uint32_t>(std::max(a, b)),
-                       e);
-  }
-  std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   reserve_in_huge_pages(out.portals, 3 * sites.size());
+  std::vector<std::pair<int, int>> without_portal;  // neighbours whose power edge misses their lens
   for (const auto& [key, e] : keyed) {
     const typename Triangulation::Face_handle f = e.first;
     const int i = e.second;
@@ -462,7 +497,10 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       std::swap(left_end, right_end);
     }
     Portal p;
-    if (!make_portal(disks, a, b, right_end, left_end, p)) continue;
+    if (!make_portal(disks, a, b, right_end, left_end, p)) {
+      without_portal.emplace_back(a, b);
+      continue;
+    }
     const int index = static_cast<int>(out.portals.size());
     out.portals.push_back(p);
     if (rt.dimension() == 2) {
@@ -515,13 +553,12 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
     for (const Portal& p : out.portals) by_portals.join_into(p.cell_a, p.cell_b);
     std::vector<char> has_portal(disks.size(), 0);
     for (const Portal& p : out.portals) has_portal[static_cast<std::size_t>(p.cell_a)] = has_portal[static_cast<std::size_t>(p.cell_b)] = 1;
-    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
-      const auto [a, b] = stations_of(e);
+    for (const auto& [a, b] : without_portal) {  // the others are joined by their own portal
       // A station without portals has an empty cell (its disk is covered by others) or is a
       // whole disk touching none: no component of its own to compare.
       if (has_portal[static_cast<std::size_t>(a)] == 0 || has_portal[static_cast<std::size_t>(b)] == 0) continue;
-      if (disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)]) &&
-          by_portals.find(a) != by_portals.find(b)) {
+      if (by_portals.find(a) != by_portals.find(b) &&
+          disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)])) {
         throw std::logic_error("decompose_coverage: overlapping disks " + std::to_string(a) + " and " +
                                std::to_string(b) + " share no chain of portals");
       }
