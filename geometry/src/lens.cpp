@@ -13,7 +13,8 @@ std::optional<Interval> Lens::clip(const Vec2& p, const Vec2& q) const {
   const Interval both{std::max(in_a->lo, in_b->lo), std::min(in_a->hi, in_b->hi)};
   if (both.empty()) return std::nullopt;
   // Tolerant ends lie up to the slack outside the circles: an iteration that puts handover
-  // points there and feeds them back drifts outward (math.md section 8). Use the true chord.
+  // points there and feeds them back drifts outward (docs/math.md section 8 "Numerical pitfalls"). Use the
+  // true chord.
   const auto strict_a = segment_disk_interval_strict(p, q, a);
   const auto strict_b = segment_disk_interval_strict(p, q, b);
   if (strict_a && strict_b) {

@@ -85,7 +85,7 @@ void BM_BendPointSolver(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(core::sequence_exact::solve_sequence_exactly(f.problem));
 }
 
-// The closed form of math.md section 5 at Ipopt's dual point y.
+// The closed form of docs/math.md section 5 "Dual lower bound" at Ipopt's dual point y.
 void BM_DualBoundClosedForm(benchmark::State& state) {
   const Fixture& f = fixture();
   for (auto _ : state) benchmark::DoNotOptimize(verify::dual_lower_bound(f.problem, f.ipopt.multipliers));

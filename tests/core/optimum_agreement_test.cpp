@@ -145,7 +145,7 @@ TEST(OptimumAgreement, BaselinesNeverBeatTheOptimum) {
 }
 
 // min over every association sequence of the exact P3(B) equals the shortest path in the
-// union (math.md section 2): two independent computations of the same number.
+// union (docs/math.md section 2 "Association sequences"): two independent computations of the same number.
 TEST(OptimumAgreement, BestSequenceEqualsTheUnionOptimumExhaustively) {
   testing::check_seeded(
       [] {

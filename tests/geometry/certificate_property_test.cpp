@@ -68,8 +68,8 @@ RC_GTEST_PROP(CertificateProperties, LensDistanceMatchesBruteForce, ()) {
 }
 
 // The block minimiser of |u - p| + |u - q| over the lens, for p in D_a and q in D_b: a point of
-// the chord pq in the lens if there is one, else the better corner (math.md section 3). It
-// must satisfy Proposition 1 and the KKT condition.
+// the chord pq in the lens if there is one, else the better corner (docs/math.md section 3 "Alternating
+// iteration"). It must satisfy Proposition 1 and the KKT condition.
 RC_GTEST_PROP(CertificateProperties, BlockMinimiserSatisfiesProposition1AndKkt, ()) {
   const CrossingPair pair = gen_pair();
   const Lens lens{pair.a, pair.b};

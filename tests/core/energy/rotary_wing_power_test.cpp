@@ -8,7 +8,7 @@
 namespace cellfly::core {
 namespace {
 
-// The formula of math.md section 7 written out literally (no cancellation-free rewrite).
+// The formula of docs/math.md section 7 "Energy" written out literally (no cancellation-free rewrite).
 double literal_power(const EnergyParams& p, double v) {
   const double v0 = p.mean_induced_velocity;
   return p.blade_profile_power * (1.0 + 3.0 * v * v / (p.tip_speed * p.tip_speed)) +
@@ -71,7 +71,7 @@ TEST(OptimalSpeeds, MinimumPowerSpeedAgainstFineScan) {
   const double v = minimum_power_speed(p, 70.0);
   const double scanned = scan_argmin([&](double x) { return literal_power(p, x); }, 0.0, 70.0, 1e-4);
   EXPECT_NEAR(v, scanned, 2e-4);
-  EXPECT_NEAR(v, 10.2, 0.05);  // math.md section 7
+  EXPECT_NEAR(v, 10.2, 0.05);  // docs/math.md section 7 "Energy"
   EXPECT_LT(std::abs(propulsion_power_derivative(p, v)), 1e-9);
   EXPECT_LE(propulsion_power(p, v), propulsion_power(p, v - 1e-6));
   EXPECT_LE(propulsion_power(p, v), propulsion_power(p, v + 1e-6));
@@ -82,7 +82,7 @@ TEST(OptimalSpeeds, MinimumEnergySpeedAgainstFineScan) {
   const double v = minimum_energy_speed(p, 70.0);
   const double scanned = scan_argmin([&](double x) { return literal_power(p, x) / x; }, 1e-3, 70.0, 1e-4);
   EXPECT_NEAR(v, scanned, 2e-4);
-  EXPECT_NEAR(v, 18.3, 0.05);  // math.md section 7
+  EXPECT_NEAR(v, 18.3, 0.05);  // docs/math.md section 7 "Energy"
   // Tangent from the origin: P'(V) V = P(V).
   EXPECT_NEAR(propulsion_power_derivative(p, v) * v, propulsion_power(p, v), 1e-8);
   EXPECT_LE(energy_per_metre(p, v), energy_per_metre(p, v - 1e-6));

@@ -7,8 +7,8 @@
 
 namespace cellfly::core {
 
-/// The graph G of math.md section 2 over the stations: an edge when two disks overlap
-/// (tangency counts), plus which stations cover the start and the goal.
+/// The graph G of docs/math.md section 2 "Association sequences" over the stations: an edge when two disks
+/// overlap (tangency counts), plus which stations cover the start and the goal.
 class AssociationGraph {
  public:
   explicit AssociationGraph(const Scenario& scenario);

@@ -2,7 +2,7 @@
 
 namespace cellfly::core {
 
-/// Rotary-wing propulsion power parameters (Zeng, Xu, Zhang 2019; math.md section 7).
+/// Rotary-wing propulsion power parameters (Zeng, Xu, Zhang 2019; docs/math.md section 7 "Energy").
 struct EnergyParams {
   double blade_profile_power = 79.8563;  ///< P0, W
   double induced_power = 88.6279;        ///< Pi, W

@@ -4,7 +4,7 @@
 
 namespace cellfly::core {
 
-/// LoS link budget of math.md section 1: snr(d) = gamma0 / (d^2 + (H - Hg)^2).
+/// LoS link budget of docs/math.md section 1 "Model": snr(d) = gamma0 / (d^2 + (H - Hg)^2).
 struct LinkBudget {
   double snr_ref_db = 80.0;    ///< gamma0 = P beta0 / sigma^2 at 1 m, dB
   double snr_min_db = 25.9;    ///< s_min, dB

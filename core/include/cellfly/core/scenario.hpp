@@ -23,7 +23,7 @@ struct Station {
 struct UavParams {
   double speed = 30.0;      ///< cruise speed used for the reported mission time, m/s
   double max_speed = 70.0;  ///< Vmax, m/s
-  EnergyParams energy;      ///< rotary-wing propulsion model (math.md section 7)
+  EnergyParams energy;      ///< rotary-wing propulsion model (docs/math.md section 7 "Energy")
 };
 
 /// One start -> goal pair on a network.

@@ -6,8 +6,8 @@
 
 namespace cellfly::core {
 
-/// P3(B) of math.md section 2 for one association sequence B = (b_1..b_N): a path
-/// start = u_0, u_1..u_{N-1}, u_N = goal with u_n in lens(disks[n-1], disks[n]).
+/// P3(B) of docs/math.md section 2 "Association sequences" for one association sequence B = (b_1..b_N): a
+/// path start = u_0, u_1..u_{N-1}, u_N = goal with u_n in lens(disks[n-1], disks[n]).
 struct SequenceProblem {
   Vec2 start{0.0, 0.0};
   Vec2 goal{0.0, 0.0};

@@ -6,7 +6,8 @@
 #include "cellfly/geometry/circle_intersection.hpp"
 #include "cellfly/geometry/disk.hpp"
 
-/// Exact certificates for a path through an association sequence (math.md sections 2 and 4).
+/// Exact certificates for a path through an association sequence (docs/math.md sections 2 "Association
+/// sequences" and 4 "Proposition 1 and KKT").
 ///
 /// Double in, verdict out. Every verdict is the exact truth value, on the double coordinates
 /// given, of an inequality "quantity <= tolerance" (or of an exact sign): it is evaluated with
@@ -132,8 +133,8 @@ struct KktCheck {
   double cone_distance = 0.0;  ///< distance of e_prev + e_next from N(u)
   double tolerance = 0.0;      ///< tol.direction
 };
-/// KKT sign condition of math.md section 4: e_prev + e_next in N(u), within tol.direction.
-/// A circle is active when u lies within the position tolerance inside it of its boundary.
+/// KKT sign condition of docs/math.md section 4 "Proposition 1 and KKT": e_prev + e_next in N(u), within
+/// tol.direction. A circle is active when u lies within the position tolerance inside it of its boundary.
 KktCheck certify_kkt(const Vec2& prev, const Vec2& u, const Vec2& next, const Disk& a, const Disk& b,
                      const CertificateTolerance& tol = {});
 

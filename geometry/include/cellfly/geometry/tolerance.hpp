@@ -4,8 +4,8 @@ namespace cellfly::geometry {
 
 /// Relative tolerance for the double-precision predicates on the hot path. Constructed points
 /// (circle crossings, lens corners) carry a few ulps of rounding; a predicate that is exact on
-/// them would reject points that are "on" a circle by construction (math.md section 8).
-/// A point is taken to be in a disk when |p - c| <= R (1 + kRelTol) + kAbsTol.
+/// them would reject points that are "on" a circle by construction (docs/math.md section 8 "Numerical
+/// pitfalls"). A point is taken to be in a disk when |p - c| <= R (1 + kRelTol) + kAbsTol.
 inline constexpr double kRelTol = 1e-9;
 inline constexpr double kAbsTol = 1e-9;  // metres
 

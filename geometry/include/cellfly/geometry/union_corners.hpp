@@ -7,7 +7,7 @@
 namespace cellfly::geometry {
 
 /// A corner of the boundary of a union of disks: an intersection point of the circles of
-/// disks `disk_a` < `disk_b` that lies in no other disk's interior (math.md section 6).
+/// disks `disk_a` < `disk_b` that lies in no other disk's interior (docs/math.md section 6 "Global optimum").
 /// Tangent pairs give their touching point.
 struct UnionCorner {
   Vec2 point{0.0, 0.0};

@@ -9,7 +9,7 @@ namespace cellfly::verify {
 using core::SequenceProblem;
 using core::Vec2;
 
-/// A dual point of math.md section 5 for P3(B) and its bound,
+/// A dual point of docs/math.md section 5 "Dual lower bound" for P3(B) and its bound,
 ///   LB(y) = y_N . t - y_1 . s + sum_{n=1..N-1} min_{u in Lambda_n} (y_n - y_{n+1}) . u,
 /// evaluated by the project's one routine, core::sequence_exact::dual_lower_bound (directed
 /// rounding: `lower_bound` <= the exact LB(y / max(1, max |y_n|)) <= every path's length).

@@ -16,8 +16,8 @@ using core::Vec2;
 /// refused when it lengthens the path beyond rounding:
 /// - corners: a point within 1e-6 R of a corner of its lens, whose neighbours' segment misses
 ///   the lens, moves onto the corner;
-/// - touches: a run of coincident points (a vanished leg) touching one circle only (math.md
-///   section 4: Proposition 1 does not cover it) slides along that circle to its exact
+/// - touches: a run of coincident points (a vanished leg) touching one circle only (docs/math.md
+///   section 4 "Proposition 1 and KKT": Proposition 1 does not cover it) slides along that circle to its exact
 ///   minimiser (golden section on the angle, within 1e-5 rad), when it stays in every lens of
 ///   the run;
 /// - stretches: between consecutive anchors (start, goal, those corners, points next to a

@@ -7,8 +7,8 @@
 
 namespace cellfly::verify {
 
-/// Ipopt on P3(B) (math.md section 2) with exact first and second derivatives. Zero-length
-/// legs make the length non-differentiable (and the epigraph form lose LICQ), so each leg is
+/// Ipopt on P3(B) (docs/math.md section 2 "Association sequences") with exact first and second derivatives.
+/// Zero-length legs make the length non-differentiable (and the epigraph form lose LICQ), so each leg is
 /// smoothed to sqrt(|d|^2 + eps^2), eps is driven down `eps_schedule` over warm-started solves,
 /// and a final polish solves the exact length with the vanished legs' points merged into one
 /// variable; the answer's points are then placed exactly (handover_snap.hpp). docs/verification.md

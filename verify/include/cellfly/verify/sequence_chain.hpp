@@ -64,7 +64,8 @@ class SequenceChain {
   [[nodiscard]] std::vector<int> coincident_groups(const double* x, double tol) const;
   /// Per leg n = 1..N of the original path (u_{n-1} -> u_n): d / sqrt(|d|^2 + eps^2) of the
   /// chain leg that carries it, or (0, 0) for a leg inside a node. At a KKT point of the
-  /// smoothed problem these are dual-feasible multipliers y_n (|y_n| < 1) of math.md section 5.
+  /// smoothed problem these are dual-feasible multipliers y_n (|y_n| < 1) of docs/math.md section 5 "Dual
+  /// lower bound".
   [[nodiscard]] std::vector<Vec2> leg_multipliers(const double* x, double eps) const;
   /// y_1..y_N for an exact (eps = 0) KKT point x with disk multipliers `lambda` (>= 0): unit
   /// leg directions between nodes; inside a merged node the legs' y follow from splitting

@@ -12,8 +12,8 @@ struct Method1Options {
   sequence_exact::SequenceExactOptions exact;
 };
 
-/// The association sequence Method I picks: Dijkstra from U0 to UF on the graph of math.md
-/// section 2, each edge weighted by the distance between its vertices' points (start,
+/// The association sequence Method I picks: Dijkstra from U0 to UF on the graph of docs/math.md
+/// section 2 "Association sequences", each edge weighted by the distance between its vertices' points (start,
 /// station centres, goal). Empty when start and goal are not connected.
 std::vector<int> method1_sequence(const Scenario& scenario, const AssociationGraph& graph);
 

@@ -4,7 +4,7 @@
 
 namespace cellfly::core {
 
-/// Propulsion power of a rotary-wing UAV in level flight at speed V >= 0 (math.md section 7):
+/// Propulsion power of a rotary-wing UAV in level flight at speed V >= 0 (docs/math.md section 7 "Energy"):
 ///   P(V) = P0 (1 + 3 V^2 / U_tip^2) + Pi (sqrt(1 + V^4 / (4 v0^4)) - V^2 / (2 v0^2))^(1/2)
 ///          + 0.5 d0 rho s A V^3,   in W.
 /// The induced term is evaluated in a cancellation-free form. Throws std::invalid_argument

@@ -20,8 +20,8 @@ struct AlternatingResult {
   bool converged = true;             ///< false when max_iterations stopped it
 };
 
-/// The seed's Algorithm 1 inner loop for one sequence (math.md section 3): initial points on
-/// boundary "a" of each lens from the polyline through the centres, then sweeps alternating
+/// The seed's Algorithm 1 inner loop for one sequence (docs/math.md section 3 "Alternating iteration"):
+/// initial points on boundary "a" of each lens from the polyline through the centres, then sweeps alternating
 /// boundary b, a, b, ... Each handover moves to a minimiser of |u - u_{n-1}| + |u - u_{n+1}|
 /// over its lens: the crossing of the chord with the sweep's boundary (non-turning), or the
 /// better lens corner (turning). An update that would lengthen the path (rounding) is refused.

@@ -20,8 +20,8 @@ struct BarrierResult {
   int newton_steps = 0;
 };
 
-/// P3(B) as the convex program it is (math.md section 2), solved by a primal log-barrier
-/// method: each leg's epigraph variable is eliminated in closed form (t = mu + sqrt(mu^2 + r^2)),
+/// P3(B) as the convex program it is (docs/math.md section 2 "Association sequences"), solved by a primal
+/// log-barrier method: each leg's epigraph variable is eliminated in closed form (t = mu + sqrt(mu^2 + r^2)),
 /// leaving a smooth strictly convex function of u_1..u_{N-1} whose Hessian is block
 /// tridiagonal (2x2 blocks), so a Newton step costs O(N). The dual estimate y_n = d_n / t_n
 /// (|y_n| < 1) gives a proved lower bound at every stage; the method stops when the gap is

@@ -13,8 +13,8 @@ struct DualAscent {
   int steps = 0;                 ///< supergradient steps taken
 };
 
-/// Improves a dual point of math.md section 5 by projected supergradient ascent on LB(y):
-/// a supergradient in y_n is the n-th leg w_n - w_{n-1} of the path through the lens
+/// Improves a dual point of docs/math.md section 5 "Dual lower bound" by projected supergradient ascent on
+/// LB(y): a supergradient in y_n is the n-th leg w_n - w_{n-1} of the path through the lens
 /// minimisers, the step is Polyak's towards `target` (a primal length, e.g. of the path y came
 /// from), and each y_n is projected back onto the unit disk. Only legs with movable[n] != 0
 /// move (every leg when `movable` is empty). Stops after max_steps or once LB is within 1e-13

@@ -6,7 +6,7 @@
 
 namespace cellfly::core::sequence_exact {
 
-/// The dual lower bound of math.md section 5 on P3(B):
+/// The dual lower bound of docs/math.md section 5 "Dual lower bound" on P3(B):
 ///   LB(y) = y_N . goal - y_1 . start + sum_{n=1..N-1} min_{u in lens n} (y_n - y_{n+1}) . u,
 /// valid for any y_1..y_N (one per leg) with |y_n| <= 1. The one routine of the project
 /// (geometry::dual_lower_bound): evaluated with directed rounding, so the returned double is

@@ -23,7 +23,8 @@ struct SequenceExactOptions {
 struct SequenceOptimum {
   std::vector<Vec2> points;  ///< u_0..u_N, one per lens (repeated points allowed)
   double length = 0.0;
-  double lower_bound = 0.0;  ///< dual bound of math.md section 5: no path for B is shorter
+  /// Dual bound of docs/math.md section 5 "Dual lower bound": no path for B is shorter.
+  double lower_bound = 0.0;
   bool certified = false;    ///< length - lower_bound within the gap tolerance
   SequenceSolver solver = SequenceSolver::BendPointGraph;
   std::size_t graph_nodes = 0;

@@ -19,8 +19,8 @@ struct VisibilityStats {
   std::size_t segment_tests = 0;  ///< segment-in-union tests performed
 };
 
-/// The reference exact method (math.md section 6): the shortest start-goal path inside the
-/// union of the coverage disks bends only at corners of the union's boundary, so it is a
+/// The reference exact method (docs/math.md section 6 "Global optimum"): the shortest start-goal path inside
+/// the union of the coverage disks bends only at corners of the union's boundary, so it is a
 /// shortest path in the visibility graph on {start, goal} and those corners, an edge when
 /// the segment lies in the union. The graph is searched by A* with the straight-line
 /// heuristic, building edges only when a vertex is settled and only where they can improve
