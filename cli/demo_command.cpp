@@ -22,7 +22,7 @@ void run_demo(const DemoArgs& a) {
   const std::filesystem::path file = a.scenario.empty() ? scenarios_dir() / "default.json" : std::filesystem::path(a.scenario);
   const core::Scenario sc = core::load_scenario(file);
   const core::PlanResult paper = core::make_planner("paper")->plan(sc);
-  // The seed's Fig. 7-8 comparison: Method I commits to one sequence by centre distances.
+  // The paper's Fig. 7-8 comparison: Method I commits to one sequence by centre distances.
   const core::PlanResult method1 = core::make_planner("method1")->plan(sc);
   std::cout << "cellfly demo: " << file.string() << "\n" << plan_summary(paper, sc);
   if (paper.feasible() && method1.feasible()) {

@@ -56,7 +56,7 @@ void run_reproduce(const ReproduceArgs& a) {
 
 void add_reproduce_command(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
-  CLI::App* cmd = app.add_subcommand("reproduce", "the seed's figures and tables as SVG/CSV, plus the exact-optimum audit");
+  CLI::App* cmd = app.add_subcommand("reproduce", "the paper's figures and tables as SVG/CSV, plus the exact-optimum audit");
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--scenario", args->scenario, "map for Fig. 7-10, 12, 13 (default: bundled default.json)");
   cmd->add_option("--seed", args->seed, "seed of the random instances")->capture_default_str();

@@ -5,7 +5,7 @@
 
 namespace cellfly::cli::reproduce {
 
-// Beyond the seed: how far the paper method's length is above the exact optimum, over the
+// Beyond the paper: how far the paper method's length is above the exact optimum, over the
 // seeded instances. Gaps below 1e-9 (rounding, either sign) are drawn at 1e-9.
 FigureOutput gap_figure(const Context& ctx, const std::vector<InstanceRun>& runs) {
   constexpr double kFloor = 1e-9;

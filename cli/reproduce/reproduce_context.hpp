@@ -24,7 +24,7 @@ struct FigureOutput {
   std::string summary;
 };
 
-/// Completion time at the seed's V = 30 m/s.
+/// Completion time at the paper's V = 30 m/s.
 inline constexpr double kSeedSpeed = 30.0;
 
 struct TimedPlan {

@@ -8,7 +8,7 @@
 
 namespace cellfly::cli::reproduce {
 
-// Beyond the seed: median wall time of each method against L on uniform maps whose area
+// Beyond the paper: median wall time of each method against L on uniform maps whose area
 // grows with L (constant station density: 20 stations per 3 km x 3 km).
 FigureOutput runtime_figure(const Context& ctx) {
   const std::vector<std::size_t> ls = ctx.quick ? std::vector<std::size_t>{5, 10, 20}

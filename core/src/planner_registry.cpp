@@ -12,7 +12,7 @@ namespace cellfly::core {
 
 std::vector<MethodInfo> method_list() {
   return {
-      {"paper", "the seed's Algorithm 1: sequence search with branch and bound, alternating handover iteration"},
+      {"paper", "the paper's Algorithm 1 (Yang et al. 2021): sequence search with branch and bound, alternating handover iteration"},
       {"visibility", "reference exact optimum: visibility graph on the corners of the coverage union, A*"},
       {"method1", "baseline Method I of Zhang, Zeng and Zhang (2019): centre-distance Dijkstra picks one sequence, handovers optimised exactly"},
       {"method2", "baseline Method II of Zhang, Zeng and Zhang (2019): Q points per lens, joined when a disk contains both, Dijkstra"},

@@ -31,7 +31,7 @@ struct Instance {
   double optimum = 0.0;
 };
 
-// The seed's maps: L stations uniform in 3 km x 3 km, R = 500 m.
+// The paper's maps: L stations uniform in 3 km x 3 km, R = 500 m.
 LayoutOptions paper_size(std::size_t stations) {
   LayoutOptions o;
   o.layout = Layout::Uniform;
@@ -125,7 +125,7 @@ void BM_Method2(benchmark::State& state) {
   state.counters["edges"] = edges / plans;
 }
 
-// The seed's own planner with branch and bound, on the instances it solves within a cap of
+// The paper's own planner with branch and bound, on the instances it solves within a cap of
 // 100,000 partial sequences ("capped" counts the others, left out of the timing).
 paper::SequenceSearchOptions paper_options() {
   paper::SequenceSearchOptions o;
@@ -220,7 +220,7 @@ void BM_SequenceExact(benchmark::State& state) {
   state.counters["worst_gap"] = worst_gap;
 }
 
-// The seed's alternating iteration on the same sequences; "short_pct": how often it stops
+// The paper's alternating iteration on the same sequences; "short_pct": how often it stops
 // more than 1e-6 (relative) above the exact optimum of its sequence.
 void BM_PaperIteration(benchmark::State& state) {
   const auto& problems = sequence_problems();

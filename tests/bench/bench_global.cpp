@@ -233,7 +233,7 @@ std::string versus_visibility_row(const std::string& name, std::size_t stations,
   return os.str();
 }
 
-// The seed's maps (L stations uniform in 3 km x 3 km, R = 500 m): global against visibility,
+// The paper's maps (L stations uniform in 3 km x 3 km, R = 500 m): global against visibility,
 // method2 at Q = 8 and the paper method with branch and bound, on the instances feasible for
 // global.
 std::string versus_baselines_row(std::size_t stations, std::size_t instances) {
@@ -345,7 +345,7 @@ int main(int argc, char** argv) {
   }
 
   const std::size_t seed_instances = quick ? 4 : 12;
-  std::printf("\n## global against the seed's methods (L uniform stations in 3 km x 3 km, R = 500 m)\n\n");
+  std::printf("\n## global against the paper's methods (L uniform stations in 3 km x 3 km, R = 500 m)\n\n");
   std::printf("Instances feasible for global; mean CPU ms per plan (preprocessing included, after one\n"
               "untimed warm-up plan of the same instance) of global, visibility, method2 (Q = 8) and\n"
               "paper (branch and bound), each instance and method limited to 40 s; time\n"

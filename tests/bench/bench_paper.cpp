@@ -1,4 +1,4 @@
-// The seed's planner: the per-sequence iteration and whole plans with branch and bound.
+// The paper's planner: the per-sequence iteration and whole plans with branch and bound.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -39,7 +39,7 @@ struct Frame {
   double x0;
   double y0;
 };
-// Unit scale, the seed's 500 m cells (grid step 125 m), 5 m steps around (1e6, -1e6), and unit
+// Unit scale, the paper's 500 m cells (grid step 125 m), 5 m steps around (1e6, -1e6), and unit
 // steps at 3.9e6 m, near the loader's precision limit for radii of 0.25 (docs/numerics.md).
 constexpr Frame kFrames[] = {{1.0, 0.0, 0.0}, {125.0, 0.0, 0.0}, {5.0, 1e6, -1e6}, {1.0, 3.9e6, -3.9e6}};
 

@@ -17,7 +17,7 @@ struct Method1Options {
 /// station centres, goal). Empty when start and goal are not connected.
 std::vector<int> method1_sequence(const Scenario& scenario, const AssociationGraph& graph);
 
-/// Method I of Zhang, Zeng and Zhang 2019 ([36], the seed paper's baseline): one sequence
+/// Method I of Zhang, Zeng and Zhang 2019 ([36], the paper's baseline): one sequence
 /// from the centre-distance Dijkstra, whose handover points are then optimised exactly
 /// (sequence_exact::solve_sequence_exactly). Never shorter than the optimum; longer
 /// whenever the centre distances favour a sequence other than the best one.

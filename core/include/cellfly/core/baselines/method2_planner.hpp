@@ -31,7 +31,7 @@ struct Method2Stats {
 
 /// Method II of Zhang, Zeng and Zhang 2019 ([36]): quantise every lens into Q points; join
 /// two points (or the start or goal) when some disk contains both, so that the segment lies in
-/// that disk; Dijkstra. O(L^4 Q^2) edges in the worst case, as the seed says. Nested
+/// that disk; Dijkstra. O(L^4 Q^2) edges in the worst case, as the paper says. Nested
 /// quantisation makes the length non-increasing as Q grows; it approaches the optimum because
 /// the optimal path crosses from station to station on these chords.
 class Method2Planner final : public Planner {

@@ -9,7 +9,7 @@
 namespace cellfly::core {
 
 enum class Layout {
-  Uniform,  ///< stations uniform in a width x height box (the seed's 3 km x 3 km maps)
+  Uniform,  ///< stations uniform in a width x height box (the paper's 3 km x 3 km maps)
   Hex,      ///< hexagonal sites at inter-site distance isd, jittered, some sites missing
 };
 Layout parse_layout(std::string_view name);  ///< "uniform" | "hex"; throws std::invalid_argument

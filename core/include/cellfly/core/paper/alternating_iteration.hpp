@@ -16,11 +16,11 @@ struct AlternatingResult {
   std::vector<Vec2> points;          ///< u_0 = start, u_1..u_{N-1} handovers, u_N = goal
   std::vector<HandoverKind> kinds;   ///< Proposition 1 kind of each handover, from the final path
   double length = 0.0;
-  long iterations = 0;               ///< sweeps performed (the seed's Fig. 11 count)
+  long iterations = 0;               ///< sweeps performed (the paper's Fig. 11 count)
   bool converged = true;             ///< false when max_iterations stopped it
 };
 
-/// The seed's Algorithm 1 inner loop for one sequence (docs/math.md section 3 "Alternating iteration"):
+/// The paper's Algorithm 1 inner loop for one sequence (docs/math.md section 3 "Alternating iteration"):
 /// initial points on boundary "a" of each lens from the polyline through the centres, then sweeps alternating
 /// boundary b, a, b, ... Each handover moves to a minimiser of |u - u_{n-1}| + |u - u_{n+1}|
 /// over its lens: the crossing of the chord with the sweep's boundary (non-turning), or the

@@ -5,7 +5,7 @@
 
 namespace cellfly::core::paper {
 
-/// The seed paper's planner (Algorithm 1): feasibility by BFS, sequence search, alternating
+/// The paper's planner (Yang et al. 2021, Algorithm 1): feasibility by BFS, sequence search, alternating
 /// handover iteration, shortest candidate.
 class PaperPlanner final : public Planner {
  public:
