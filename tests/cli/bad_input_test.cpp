@@ -189,4 +189,31 @@ TEST(CliLimits, SequenceCapExitsThree) {
   fs::remove_all(dir);
 }
 
+// method2's two limits, checked before the quantised graph is allocated: the points (lenses x Q
+// above 20,000,000) and the edges (sum over disks of the square of the points in each, above
+// 400,000,000). The triangle has 3 lenses.
+TEST(CliLimits, MethodTwoPointAndEdgeLimitsExitThree) {
+  const fs::path dir = test_dir();
+  const fs::path file = dir / "triangle.json";
+  std::ofstream(file) << R"({"stations": [[0, 0], [500, 600], [1000, 0]], "radius": 600,
+                             "start": [-500, 0], "goal": [1500, 0]})";
+  const CommandRun points = run_cellfly(dir, plan_args(file, dir) + " --method method2 --q 10000000");
+  EXPECT_EQ(points.exit_code, 3);
+  EXPECT_EQ(points.err,
+            "cellfly: error: method2: 3 lenses x Q = 10000000 points exceed the limit of 20000000; lower --q\n");
+  EXPECT_EQ(points.out, "");
+  const CommandRun edges = run_cellfly(dir, plan_args(file, dir) + " --method method2 --q 20000");
+  EXPECT_EQ(edges.exit_code, 3);
+  EXPECT_EQ(edges.err.rfind("cellfly: error: method2: the graph would have ", 0), 0u) << edges.err;
+  EXPECT_NE(edges.err.find(" edges (L = 3, Q = 20000), more than the limit of 400000000; lower --q\n"),
+            std::string::npos)
+      << edges.err;
+  EXPECT_EQ(edges.err.find('\n'), edges.err.size() - 1) << edges.err;
+  EXPECT_EQ(edges.out, "");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  // The same scenario at the default Q plans.
+  EXPECT_EQ(run_cellfly(dir, plan_args(file, dir) + " --method method2").exit_code, 0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
