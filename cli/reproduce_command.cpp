@@ -33,6 +33,7 @@ void run_reproduce(const ReproduceArgs& a) {
   ctx.quick = a.quick;
   const std::string path = a.scenario.empty() ? (scenarios_dir() / "default.json").string() : a.scenario;
   ctx.scenario = core::load_scenario(path);
+  ctx.map_name = ctx.scenario.name.empty() ? std::filesystem::path(path).stem().string() : ctx.scenario.name;
   std::filesystem::create_directories(ctx.out);
   const auto t0 = std::chrono::steady_clock::now();
 

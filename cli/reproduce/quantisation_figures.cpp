@@ -28,7 +28,7 @@ FigureOutput quantisation_figures(const Context& ctx) {
   drawings.push_back({&paper, "paper: " + fixed(paper.length, 1) + " m", "#1f77b4"});
 
   verify::ChartOptions options;
-  options.title = "Fig. 10: Method II length vs Q (default map)";
+  options.title = "Fig. 10: Method II length vs Q, scenario " + ctx.map_name;
   options.x_label = "Q (points per lens)";
   options.y_label = "trajectory length (m)";
   options.x_scale = verify::AxisScale::Log;
@@ -39,7 +39,7 @@ FigureOutput quantisation_figures(const Context& ctx) {
 
   FigureOutput f;
   f.files.push_back(save(ctx, "fig09_method2_paths.svg",
-                         core::plan_svg(ctx.scenario, drawings, "Fig. 9: Method II with Q = 2..32 vs the paper method")));
+                         core::plan_svg(ctx.scenario, drawings, "Fig. 9: Method II with Q = 2..32 vs the paper method, scenario " + ctx.map_name)));
   f.files.push_back(save(ctx, "fig10_length_vs_q.svg", chart.svg()));
   f.files.push_back(save(ctx, "fig10_length_vs_q.csv", csv));
   f.summary = "Paper method: " + fixed(paper.length, 1) + " m.\n\n" + table;

@@ -10,10 +10,11 @@
 
 namespace cellfly::cli::reproduce {
 
-/// Everything a figure needs: where to write, the bundled default map and the seeds.
+/// Everything a figure needs: where to write, the map of the single-map figures and the seeds.
 struct Context {
   std::filesystem::path out;
-  core::Scenario scenario;  ///< examples/scenarios/default.json
+  core::Scenario scenario;  ///< --scenario FILE, or the bundled examples/scenarios/default.json
+  std::string map_name;     ///< the scenario's name (its file name when it has none), for titles
   std::uint64_t seed = 2026;
   bool quick = false;       ///< fewer random instances (tests)
 };
@@ -23,9 +24,6 @@ struct FigureOutput {
   std::vector<std::string> files;
   std::string summary;
 };
-
-/// Completion time at the paper's V = 30 m/s.
-inline constexpr double kSeedSpeed = 30.0;
 
 struct TimedPlan {
   core::PlanResult result;

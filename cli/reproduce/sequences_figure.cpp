@@ -13,7 +13,7 @@ FigureOutput sequences_figure(const Context& ctx) {
       ctx.scenario,
       {{&m1, "Method I: " + sequence_text(ctx.scenario, m1) + ", " + fixed(m1.length, 1) + " m", "#ff7f0e"},
        {&paper, "paper: " + sequence_text(ctx.scenario, paper) + ", " + fixed(paper.length, 1) + " m", "#1f77b4"}},
-      "Fig. 7-8: two candidate sequences on the default map");
+      "Fig. 7-8: two candidate sequences, scenario " + ctx.map_name);
   FigureOutput f;
   f.files.push_back(save(ctx, "fig07_08_sequences.svg", svg));
   f.summary = "Method I sequence " + sequence_text(ctx.scenario, m1) + ": " + fixed(m1.length, 1) +

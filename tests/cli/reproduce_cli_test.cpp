@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/run_command.hpp"
 #include "support/xml_check.hpp"
 
@@ -13,6 +15,7 @@ namespace {
 
 using cellfly::test::read_file;
 using cellfly::test::run_cellfly;
+using cellfly::test::source_path;
 using cellfly::test::TempDir;
 
 std::vector<std::string> split(const std::string& line, char sep) {
@@ -91,6 +94,56 @@ TEST_F(ReproduceCommand, MethodTwoLengthsDoNotGrowWithQ) {
   }
   ASSERT_EQ(qs, (std::vector<int>{2, 4, 8, 16, 32}));
   for (std::size_t k = 1; k < lengths.size(); ++k) EXPECT_LE(lengths[k], lengths[k - 1]) << "Q = " << qs[k];
+}
+
+// `--scenario FILE`: the single-map figures are titled with that scenario's name, and Table 3
+// times the paths at its cruise speed.
+class ReproduceOwnScenario : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    nlohmann::json sc = nlohmann::json::parse(read_file(source_path("examples/scenarios/default.json")));
+    sc["name"] = "slow-map";
+    sc["uav"]["speed"] = 20.0;
+    const auto file = dir_->write("slow.json", sc.dump());
+    result_ = new cellfly::test::CommandResult(
+        run_cellfly("reproduce --quick --scenario '" + file.string() + "' --out '" + out().string() + "'"));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete dir_;
+  }
+  static std::filesystem::path out() { return dir_->path() / "figures"; }
+  static TempDir* dir_;
+  static cellfly::test::CommandResult* result_;
+};
+TempDir* ReproduceOwnScenario::dir_ = nullptr;
+cellfly::test::CommandResult* ReproduceOwnScenario::result_ = nullptr;
+
+TEST_F(ReproduceOwnScenario, TitlesNameTheScenario) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  for (const char* name : {"fig07_08_sequences.svg", "fig09_method2_paths.svg", "fig10_length_vs_q.svg",
+                           "fig12_all_methods.svg", "fig13_tradeoff.svg"}) {
+    const std::string svg = read_file(out() / name);
+    EXPECT_NE(svg.find("scenario slow-map"), std::string::npos) << name;
+    EXPECT_EQ(svg.find("default map"), std::string::npos) << name;
+  }
+}
+
+TEST_F(ReproduceOwnScenario, TableTimesAtTheScenarioSpeed) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  std::stringstream csv(read_file(out() / "table3_completion_times.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    const auto f = split(line, ',');
+    ASSERT_EQ(f.size(), 6U) << line;
+    EXPECT_NEAR(std::stod(f[3]), std::stod(f[2]) / 20.0, 1e-9) << line;
+    ++rows;
+  }
+  EXPECT_GE(rows, 4);
+  EXPECT_NE(read_file(out() / "summary.md").find("| time at 20.0 m/s (s) |"), std::string::npos);
 }
 
 }  // namespace
