@@ -172,6 +172,7 @@ void run_campaign_command(const CampaignArgs& a) {
   }
   options.on_warning = [&](const std::string& message) { meter.note("warning: " + message); };
 
+  ensure_folder(out);
   verify::CampaignOutcome outcome;
   {
     const InterruptGuard guard;
@@ -193,6 +194,7 @@ void run_campaign_command(const CampaignArgs& a) {
 
 void run_merge_command(const MergeArgs& a) {
   std::vector<fs::path> dirs(a.shards.begin(), a.shards.end());
+  ensure_folder(a.out);
   const verify::CampaignOutcome outcome =
       verify::merge_campaigns(dirs, a.out, [](const std::string& m) { std::cerr << "warning: " << m << '\n'; });
   print_summary(a.out);

@@ -24,7 +24,16 @@ void write_json(const std::string& target, const nlohmann::json& doc) {
   write_text(target, doc.dump(2) + "\n");
 }
 
-void write_text(const std::string& path, const std::string& text) { core::write_file_atomically(path, text); }
+void ensure_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (dir.empty() || std::filesystem::exists(dir, ec) || ec) return;
+  if (std::filesystem::create_directories(dir, ec) && !ec) std::cerr << "cellfly: created folder " << dir.string() << '\n';
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  ensure_folder(std::filesystem::path(path).parent_path());
+  core::write_file_atomically(path, text);
+}
 
 void PlanOptionSet::add_to(CLI::App& cmd) {
   std::string names;

@@ -26,9 +26,14 @@ class UsageError : public std::runtime_error {
 /// The bundled scenarios folder: $CELLFLY_DATA, ./examples/scenarios, or the source tree's.
 std::filesystem::path scenarios_dir();
 
+/// Creates the folder `dir` (with its parents) when it does not exist yet, and says so in one
+/// line on stderr: "cellfly: created folder DIR". Nothing when `dir` is empty or exists; when it
+/// cannot be created nothing is said either, and the write into it reports the error.
+void ensure_folder(const std::filesystem::path& dir);
+
 /// Writes JSON to a file (atomically) or, for "-", to stdout as one object.
 void write_json(const std::string& target, const nlohmann::json& doc);
-/// Writes text to a file atomically.
+/// Writes text to a file atomically, creating its folder (ensure_folder) when needed.
 void write_text(const std::string& path, const std::string& text);
 
 /// Thrown after a run stopped by a signal has saved its results: exit 128 + the signal (the

@@ -34,7 +34,7 @@ void run_reproduce(const ReproduceArgs& a) {
   const std::string path = a.scenario.empty() ? (scenarios_dir() / "default.json").string() : a.scenario;
   ctx.scenario = core::load_scenario(path);
   ctx.map_name = ctx.scenario.name.empty() ? std::filesystem::path(path).stem().string() : ctx.scenario.name;
-  std::filesystem::create_directories(ctx.out);
+  ensure_folder(ctx.out);
   const auto t0 = std::chrono::steady_clock::now();
 
   std::string summary = "# cellfly reproduce: measured values\n\nscenario: " + path + "; seed " + std::to_string(a.seed) +

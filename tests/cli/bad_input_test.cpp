@@ -86,6 +86,22 @@ TEST(CliBadInput, ValidScenarioWritesBothFiles) {
   fs::remove_all(dir);
 }
 
+// An output folder that does not exist is created, and the run says so once on stderr; into a
+// folder that exists it says nothing.
+TEST(CliOutputFolder, CreatingTheFolderIsReportedOnce) {
+  const fs::path dir = test_dir();
+  const fs::path file = dir / "ok.json";
+  std::ofstream(file) << kValid;
+  const CommandRun first = run_cellfly(dir, plan_args(file, dir));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.err, "cellfly: created folder " + (dir / "out").string() + "\n");
+  EXPECT_TRUE(fs::is_directory(dir / "out"));
+  const CommandRun again = run_cellfly(dir, plan_args(file, dir));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.err, "");
+  fs::remove_all(dir);
+}
+
 class CliScenarioErrors : public ::testing::TestWithParam<cellfly::testing::ScenarioErrorCase> {};
 
 TEST_P(CliScenarioErrors, ExitTwoOneLineNoOutput) {

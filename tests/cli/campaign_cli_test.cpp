@@ -60,6 +60,7 @@ TEST_F(CampaignCommand, WritesTheFilesWithAHeader) {
   const auto r = campaign("--out " + out("a"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("rows: 6 of 6"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cellfly: created folder " + (root_ / "a").string() + "\n"), std::string::npos) << r.output;
   const auto rows = rows_without_time(root_ / "a");
   ASSERT_EQ(rows.size(), 7u);  // the column line and 6 rows
   EXPECT_EQ(rows[0], "instance,seed,L,layout,method,status,feasible,length,gap,certified_gap,iterations,sequences");

@@ -96,8 +96,8 @@ TEST_F(ReproduceCommand, MethodTwoLengthsDoNotGrowWithQ) {
   for (std::size_t k = 1; k < lengths.size(); ++k) EXPECT_LE(lengths[k], lengths[k - 1]) << "Q = " << qs[k];
 }
 
-// `--scenario FILE`: the single-map figures are titled with that scenario's name, and Table 3
-// times the paths at its cruise speed.
+// `--scenario FILE`: the single-map figures are titled with that scenario's name, Table 3 times
+// the paths at its cruise speed, and the output folder, new here, is reported once.
 class ReproduceOwnScenario : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -144,6 +144,11 @@ TEST_F(ReproduceOwnScenario, TableTimesAtTheScenarioSpeed) {
   }
   EXPECT_GE(rows, 4);
   EXPECT_NE(read_file(out() / "summary.md").find("| time at 20.0 m/s (s) |"), std::string::npos);
+}
+
+TEST_F(ReproduceOwnScenario, ReportsTheNewOutputFolderOnce) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  EXPECT_EQ(result_->err, "cellfly: created folder " + out().string() + "\n");
 }
 
 }  // namespace
