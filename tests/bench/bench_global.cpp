@@ -1,5 +1,5 @@
 // The global method at network scale and against the other methods, side by side in one run.
-//   build/tests/bench/bench_global            (the figures of docs/global.md; about two minutes)
+//   build/tests/bench/bench_global            (docs/benchmarks/global-network-scale.md; about two minutes)
 //   build/tests/bench/bench_global --quick    (L <= 10,000 and fewer instances)
 // Prints Markdown tables. Times are CPU seconds of the process (CLOCK_PROCESS_CPUTIME_ID, one
 // thread), the measure to read on a shared machine. Every row runs in its own child process,

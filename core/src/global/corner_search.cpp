@@ -104,7 +104,7 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     l = {g, h, parent, ws.stamp, arrival};
     open.push(g + h, v);
     // Its onward run is a prefix or a suffix of its edges, read when it is expanded: ask for
-    // both ends now (the search is bound by such cache misses; 10% faster crossings).
+    // both ends now (the search is bound by such cache misses).
     __builtin_prefetch(graph.edges.data() + records[v].edges_begin);
     __builtin_prefetch(graph.edges.data() + std::max(records[v + 1].edges_begin - 1, records[v].edges_begin));
     ++stats.nodes_generated;

@@ -82,7 +82,7 @@ void distances_from(const geometry::CoverageDecomposition& dec, const geometry::
         y.arrival = geometry::CornerGraph::direction_angle(x.base, e);
         open.push(ng, e.to);
         // Its onward run (a prefix or a suffix of its edges) is read when it is settled: ask
-        // for both ends now (15% faster on hex1000).
+        // for both ends now (the Dijkstra is bound by the cache misses of these reads).
         __builtin_prefetch(edges.data() + y.begin);
         __builtin_prefetch(edges.data() + std::max(y.end - 1, y.begin));
       }
