@@ -1,6 +1,6 @@
 // Cost of each part of the verification layer on one 20-GBS association sequence (a fixed
 // seeded zig-zag chain), next to the paper's alternating iteration on the same sequence
-// (figures in docs/verification.md).
+// (figures in docs/benchmarks/verify-sequence.md and docs/benchmarks/verify.md).
 //
 //   ninja -C build bench_verify && ./build/tests/bench/bench_verify
 #include <benchmark/benchmark.h>
