@@ -1,4 +1,5 @@
 #include <deque>
+#include <sstream>
 
 #include "cellfly/core/io/plan_svg.hpp"
 #include "reproduce/reproduce_context.hpp"
@@ -13,7 +14,9 @@ FigureOutput all_methods_figure(const Context& ctx) {
   std::vector<core::PlanDrawing> drawings;
   std::string csv = "method,feasible,length_m,time_s,sequence,runtime_s\n";
   const double speed = ctx.scenario.uav.speed;
-  std::string table = "| method | length (m) | time at " + fixed(speed, 1) +
+  std::ostringstream speed_text;  // as the scenario gives it: 30, 22.5
+  speed_text << speed;
+  std::string table = "| method | length (m) | time at " + speed_text.str() +
                       " m/s (s) | sequence | runtime (ms) |\n|---|---|---|---|---|\n";
   for (const std::string& m : compared_methods()) {
     plans.push_back(timed_plan(m, ctx.scenario));

@@ -76,6 +76,8 @@ TEST_F(ReproduceCommand, TableHasOneRowPerMethodWithTimeAtThirtyMetresPerSecond)
   for (const char* m : {"paper", "method1", "method2 (Q = 8)", "visibility"}) {
     EXPECT_EQ(std::count(methods.begin(), methods.end(), m), 1) << m;
   }
+  // The bundled map's uav.speed, written as given (docs/results.md quotes this header).
+  EXPECT_NE(read_file(dir_->path() / "summary.md").find("| time at 30 m/s (s) |"), std::string::npos);
 }
 
 TEST_F(ReproduceCommand, MethodTwoLengthsDoNotGrowWithQ) {
@@ -143,7 +145,7 @@ TEST_F(ReproduceOwnScenario, TableTimesAtTheScenarioSpeed) {
     ++rows;
   }
   EXPECT_GE(rows, 4);
-  EXPECT_NE(read_file(out() / "summary.md").find("| time at 20.0 m/s (s) |"), std::string::npos);
+  EXPECT_NE(read_file(out() / "summary.md").find("| time at 20 m/s (s) |"), std::string::npos);
 }
 
 TEST_F(ReproduceOwnScenario, ReportsTheNewOutputFolderOnce) {
