@@ -33,7 +33,8 @@ void run_reproduce(const ReproduceArgs& a) {
   ctx.quick = a.quick;
   const std::string path = a.scenario.empty() ? (scenarios_dir() / "default.json").string() : a.scenario;
   ctx.scenario = core::load_scenario(path);
-  std::filesystem::create_directories(ctx.out);
+  ctx.map_name = ctx.scenario.name.empty() ? std::filesystem::path(path).stem().string() : ctx.scenario.name;
+  ensure_folder(ctx.out);
   const auto t0 = std::chrono::steady_clock::now();
 
   std::string summary = "# cellfly reproduce: measured values\n\nscenario: " + path + "; seed " + std::to_string(a.seed) +
@@ -56,7 +57,7 @@ void run_reproduce(const ReproduceArgs& a) {
 
 void add_reproduce_command(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
-  CLI::App* cmd = app.add_subcommand("reproduce", "the seed's figures and tables as SVG/CSV, plus the exact-optimum audit");
+  CLI::App* cmd = app.add_subcommand("reproduce", "the paper's figures and tables as SVG/CSV, plus the exact-optimum audit");
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--scenario", args->scenario, "map for Fig. 7-10, 12, 13 (default: bundled default.json)");
   cmd->add_option("--seed", args->seed, "seed of the random instances")->capture_default_str();

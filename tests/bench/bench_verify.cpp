@@ -1,6 +1,6 @@
 // Cost of each part of the verification layer on one 20-GBS association sequence (a fixed
 // seeded zig-zag chain), next to the paper's alternating iteration on the same sequence
-// (figures in docs/verification.md).
+// (figures in docs/benchmarks/verify-sequence.md and docs/benchmarks/verify.md).
 //
 //   ninja -C build bench_verify && ./build/tests/bench/bench_verify
 #include <benchmark/benchmark.h>
@@ -85,7 +85,7 @@ void BM_BendPointSolver(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(core::sequence_exact::solve_sequence_exactly(f.problem));
 }
 
-// The closed form of math.md section 5 at Ipopt's dual point y.
+// The closed form of docs/math.md section 5 "Dual lower bound" at Ipopt's dual point y.
 void BM_DualBoundClosedForm(benchmark::State& state) {
   const Fixture& f = fixture();
   for (auto _ : state) benchmark::DoNotOptimize(verify::dual_lower_bound(f.problem, f.ipopt.multipliers));

@@ -12,12 +12,12 @@ struct Method1Options {
   sequence_exact::SequenceExactOptions exact;
 };
 
-/// The association sequence Method I picks: Dijkstra from U0 to UF on the graph of math.md
-/// section 2, each edge weighted by the distance between its vertices' points (start,
+/// The association sequence Method I picks: Dijkstra from U0 to UF on the graph of docs/math.md
+/// section 2 "Association sequences", each edge weighted by the distance between its vertices' points (start,
 /// station centres, goal). Empty when start and goal are not connected.
 std::vector<int> method1_sequence(const Scenario& scenario, const AssociationGraph& graph);
 
-/// Method I of Zhang, Zeng and Zhang 2019 ([36], the seed paper's baseline): one sequence
+/// Method I of Zhang, Zeng and Zhang 2019 ([36], the paper's baseline): one sequence
 /// from the centre-distance Dijkstra, whose handover points are then optimised exactly
 /// (sequence_exact::solve_sequence_exactly). Never shorter than the optimum; longer
 /// whenever the centre distances favour a sequence other than the best one.
