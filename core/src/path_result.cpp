@@ -99,9 +99,11 @@ int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& 
     // Alternating radial pulls into whichever disk excludes it (convex sets: the pulls converge
     // on the intersection), to a margin inside the circle of one ulp of the coordinates,
     // doubled each round.
+    // (Fast skips them: at the tip of a thin lens they zigzag in the wedge for all their
+    // rounds, and the walk below places the point in a few exact tests.)
     Vec2 pulled = u;
     const double ulp = std::ldexp(std::max({std::abs(u.x()), std::abs(u.y()), a.radius, b.radius}), -52);
-    for (int round = 0; round < 16 && !inside_both(pulled); ++round) {
+    for (int round = 0; step == NudgeStep::Least && round < 16 && !inside_both(pulled); ++round) {
       for (const Disk* d : {&a, &b}) {
         if (geometry::in_closed_disk_exactly(pulled, *d)) continue;
         const Vec2 offset = pulled - d->center;
@@ -111,7 +113,7 @@ int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& 
     }
     // A move of rounding's size only (reach): a point further out is a defect for the caller's
     // checks to find, not to hide.
-    if (inside_both(pulled) && (pulled - u).norm() <= reach) {
+    if (step == NudgeStep::Least && inside_both(pulled) && (pulled - u).norm() <= reach) {
       u = pulled;
       continue;
     }

@@ -29,7 +29,8 @@ void fill_path(PlanResult& result, const Scenario& scenario, const std::vector<i
 /// out): those keep their place.
 /// Least: every move is the least of those tried (ulps). Fast: a point not clearly inside
 /// both disks in double arithmetic is first pulled 2e-13 of a radius inside each circle, which
-/// needs no exact arithmetic (for `global`, whose paths bend at hundreds of corners).
+/// needs no exact arithmetic, and where that fails it skips the ulp pulls for the walk (for
+/// `global`, whose paths bend at hundreds of corners, many at the tips of thin lenses).
 enum class NudgeStep { Least, Fast };
 int nudge_into_serving_disks(std::vector<Vec2>& points, const std::vector<int>& sequence,
                              const std::vector<Disk>& disks, NudgeStep step = NudgeStep::Least);
