@@ -58,8 +58,12 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
   } catch (const std::logic_error& e) {
     degenerate_reason_ = e.what();
     if (degenerate_reason_.empty()) degenerate_reason_ = "inconsistent decomposition";
+    return;
   }
+  disks_ = {};  // the decomposition holds them, in the same order
 }
+
+const std::vector<Disk>& GlobalNetwork::all_disks() const { return degenerate() ? disks_ : dec_.disks; }
 
 void GlobalNetwork::build(const GlobalOptions& options) {
   dec_ = geometry::decompose_coverage(disks_);
@@ -208,9 +212,10 @@ PlanResult GlobalNetwork::query(const Vec2& start, const Vec2& goal, QueryStats*
 
 PlanResult GlobalNetwork::fallback_query(const Vec2& start, const Vec2& goal) const {
   Scenario scenario;
-  scenario.stations.reserve(disks_.size());
-  for (std::size_t i = 0; i < disks_.size(); ++i) {
-    scenario.stations.push_back({"g" + std::to_string(i), disks_[i].center, disks_[i].radius});
+  const std::vector<Disk>& disks = all_disks();
+  scenario.stations.reserve(disks.size());
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    scenario.stations.push_back({"g" + std::to_string(i), disks[i].center, disks[i].radius});
   }
   scenario.start = start;
   scenario.goal = goal;
@@ -227,8 +232,8 @@ bool GlobalNetwork::legs_in_their_disks(const PlanResult& result) const {
   if (result.waypoints.size() != result.sequence.size() + 1) return false;
   for (std::size_t k = 0; k < result.sequence.size(); ++k) {
     const auto station = static_cast<std::size_t>(result.sequence[k]);
-    if (station >= disks_.size()) return false;
-    const Disk& d = disks_[station];
+    if (station >= dec_.disks.size()) return false;
+    const Disk& d = dec_.disks[station];
     if (!d.contains(result.waypoints[k]) || !d.contains(result.waypoints[k + 1])) return false;
   }
   return true;

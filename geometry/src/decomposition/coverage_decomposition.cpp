@@ -326,25 +326,6 @@ bool on_power_circle(const Delaunay& dt, Delaunay::Face_handle f, const Delaunay
   return dt.side_of_oriented_circle(f, p) == CGAL::ON_ORIENTED_BOUNDARY;
 }
 
-// Sorts (key, value) pairs by key = (lower station << 32) | higher station, stations < n: by
-// buckets of the lower station (linear time), then by the higher within each bucket (a few
-// edges of one vertex).
-template <class Value>
-void sort_by_key(std::vector<std::pair<std::uint64_t, Value>>& items, std::size_t n) {
-  std::vector<std::size_t> start(n + 1, 0);
-  for (const auto& item : items) ++start[(item.first >> 32) + 1];
-  for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
-  std::vector<std::pair<std::uint64_t, Value>> sorted(items.size());
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (auto& item : items) sorted[fill[item.first >> 32]++] = std::move(item);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto first = sorted.begin() + static_cast<std::ptrdiff_t>(start[k]);
-    const auto last = sorted.begin() + static_cast<std::ptrdiff_t>(start[k + 1]);
-    std::sort(first, last, [](const auto& x, const auto& y) { return x.first < y.first; });
-  }
-  items = std::move(sorted);
-}
-
 // The portals, rows and cells of `out` (whose disks and representatives are set) from the
 // triangulation `Regular` or, for equal radii, `Delaunay`.
 template <class Triangulation>
@@ -410,16 +391,30 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   auto stations_of = [](const typename Triangulation::Edge& e) {
     return std::make_pair(e.first->vertex(Triangulation::ccw(e.second))->info(), e.first->vertex(Triangulation::cw(e.second))->info());
   };
-  // Each pair of stations has at most one edge: sort by the pair, read once per edge.
-  std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>> keyed;
-  keyed.reserve(3 * sites.size());
-  for (const typename Triangulation::Edge& e : rt.finite_edges()) {
+  // Each pair of stations has at most one edge: sorted by the pair (lower station, then
+  // higher), read once per edge. Placed by buckets of the lower station (two passes, linear
+  // time, no second buffer), then sorted within each bucket (the few edges of one vertex).
+  auto key_of = [&](const typename Triangulation::Edge& e) {
     const auto [a, b] = stations_of(e);
-    keyed.emplace_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
-                           static_cast<std::uint32_t>(std::max(a, b)),
-                       e);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
+           static_cast<std::uint32_t>(std::max(a, b));
+  };
+  std::vector<std::size_t> bucket(disks.size() + 1, 0);
+  for (const typename Triangulation::Edge& e : rt.finite_edges()) ++bucket[(key_of(e) >> 32) + 1];
+  for (std::size_t k = 0; k < disks.size(); ++k) bucket[k + 1] += bucket[k];
+  std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>> keyed(bucket.back());
+  {
+    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
+      const std::uint64_t key = key_of(e);
+      keyed[fill[key >> 32]++] = {key, e};
+    }
   }
-  sort_by_key(keyed, disks.size());
+  for (std::size_t k = 0; k < disks.size(); ++k) {
+    std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k]), keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k + 1]),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+  }
+  bucket = {};
   // Power vertices, once per class of faces with the same power vertex (four or more sites on
   // one power circle: CGAL's exact predicate), each classified exactly.
   std::vector<EdgeEnd> face_end;
@@ -453,6 +448,7 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       const auto& opposite = g->vertex(g->index(f))->point();
       if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
     }
+    vertex_error = {};
     // Each class is represented by its first face (the order of the faces does not depend on
     // memory addresses; the order in which the edges joined them does).
     face_class.resize(face_end.size());

@@ -129,7 +129,8 @@ class GlobalNetwork {
   UavParams uav_;
   double tol_ = 0.0;  // length tolerance of the predicates, metres
   bool every_end_numbered_ = false;  // every search-mesh portal end has a corner id
-  std::vector<Disk> disks_;          // as given, for the fallback
+  std::vector<Disk> disks_;          // as given, for the fallback; released once dec_ holds them
+  [[nodiscard]] const std::vector<Disk>& all_disks() const;
   std::string degenerate_reason_;    // non-empty when the build failed a consistency check
 
   void build(const GlobalOptions& options);
