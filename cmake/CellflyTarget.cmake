@@ -1,5 +1,6 @@
-# cellfly_library(NAME DIR): a library target cellfly_<NAME> with alias cellfly::<NAME>,
-# built from every .cpp below DIR/src, public headers in DIR/include.
+# cellfly_library(NAME): a library target cellfly_<NAME> with alias cellfly::<NAME> (exported
+# and installed as cellfly::<NAME>), built from every .cpp below <NAME>/src, public headers in
+# <NAME>/include. Static unless BUILD_SHARED_LIBS is ON.
 function(cellfly_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(CELLFLY_WERROR)
@@ -32,8 +33,9 @@ endfunction()
 
 function(cellfly_library name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-  add_library(cellfly_${name} STATIC ${sources})
+  add_library(cellfly_${name} ${sources})
   add_library(cellfly::${name} ALIAS cellfly_${name})
+  set_target_properties(cellfly_${name} PROPERTIES EXPORT_NAME ${name})
   target_include_directories(cellfly_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)

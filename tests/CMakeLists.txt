@@ -37,6 +37,20 @@ if(CELLFLY_BUILD_CLI)
   endif()
 endif()
 
+# The installed package, used by another project (tests/package). Skipped in the sanitizer build
+# (CELLFLY_SANITIZE): the install rules and the exported targets do not depend on it, so a second
+# run there would only add a consumer build to scripts/test's time.
+if(CELLFLY_BUILD_CLI AND CELLFLY_INSTALL AND NOT CELLFLY_SANITIZE)
+  add_test(NAME package_consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DCONFIG=$<CONFIG>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
+  # COST: start it first, next to the suite, not after it (it takes about 20 s).
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 300 LABELS package COST 1000)
+endif()
+
 if(CELLFLY_FUZZ)
   add_subdirectory(fuzz)
 endif()
