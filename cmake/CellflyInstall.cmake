@@ -16,8 +16,10 @@ install(TARGETS ${cellfly_libraries} EXPORT cellflyTargets
 foreach(dir geometry core verify)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
+# With BUILD_SHARED_LIBS the installed libraries find each other (a consumer's RUNPATH does not
+# reach a library's own dependencies), and the installed command finds them.
+set_target_properties(${cellfly_libraries} PROPERTIES INSTALL_RPATH "$ORIGIN")
 if(TARGET cellfly)
-  # With BUILD_SHARED_LIBS the installed command finds the libraries next to it.
   set_target_properties(cellfly PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS cellfly RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
