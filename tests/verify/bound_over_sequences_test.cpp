@@ -10,6 +10,7 @@
 #include "cellfly/core/generators/instance_generator.hpp"
 #include "cellfly/core/generators/rng.hpp"
 #include "cellfly/core/visibility/visibility_planner.hpp"
+#include "support/hp_dual_bound.hpp"
 
 namespace cellfly::verify {
 namespace {
@@ -65,6 +66,26 @@ TEST(BoundOverSequences, BoundsTheUnionOptimumOnRandomInstances) {
   }
   ::testing::Test::RecordProperty("bounded", bounded);
   EXPECT_GE(bounded, 10);
+}
+
+// One disk far from the origin holding start and goal: the optimum is the straight segment,
+// whose length in 50 digits the bound may never exceed (the bound is evaluated on the problem
+// as given, not on a translated copy of it, whose rounding could lift it by an ulp).
+TEST(BoundOverSequences, NeverAboveTheStraightSegmentFarFromTheOrigin) {
+  core::Rng rng(20261220);
+  for (int i = 0; i < 200; ++i) {
+    const double cx = 1e6 + rng.uniform(0.0, 1.0);
+    const double cy = -3e6 + rng.uniform(0.0, 1.0);
+    const core::Vec2 s{cx + rng.uniform(-300.0, 300.0), cy + rng.uniform(-300.0, 300.0)};
+    const core::Vec2 t{cx + rng.uniform(-300.0, 300.0), cy + rng.uniform(-300.0, 300.0)};
+    const core::Scenario sc = core::make_scenario({{cx, cy}}, 500.0, s, t);
+    const SequencesBound b = lower_bound_over_sequences(sc);
+    ASSERT_TRUE(b.lower_bound.has_value()) << b.note;
+    using cellfly::testing::hp::Real;
+    const Real dx = Real(t.x()) - Real(s.x());
+    const Real dy = Real(t.y()) - Real(s.y());
+    EXPECT_LE(Real(*b.lower_bound), boost::multiprecision::sqrt(dx * dx + dy * dy)) << "case " << i;
+  }
 }
 
 // Disks 30 apart with radius 5 do not meet: no path, so no bound, and the note says why.

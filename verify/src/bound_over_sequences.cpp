@@ -1,6 +1,7 @@
 #include "cellfly/verify/bound_over_sequences.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "cellfly/core/association_graph.hpp"
@@ -8,6 +9,7 @@
 #include "cellfly/core/scenario_error.hpp"
 #include "cellfly/core/sequence_exact/sequence_exact.hpp"
 #include "cellfly/core/sequence_problem.hpp"
+#include "cellfly/verify/dual_bound.hpp"
 
 namespace cellfly::verify {
 
@@ -40,14 +42,17 @@ SequencesBound lower_bound_over_sequences(const core::Scenario& scenario, const 
   for (const core::paper::EvaluatedSequence& s : search.evaluated) {
     const core::SequenceProblem problem = core::make_sequence_problem(scenario, s.sequence);
     try {
-      bound = std::min(bound, core::sequence_exact::solve_sequence_exactly(problem).lower_bound);
+      // The solver's own bound is taken on its translated copy of the problem: the bound is
+      // evaluated again on the problem itself, at the solver's path (one rigorous routine).
+      const core::sequence_exact::SequenceOptimum so = core::sequence_exact::solve_sequence_exactly(problem);
+      bound = std::min(bound, dual_bound_from_path(problem, so.points).lower_bound);
     } catch (const std::invalid_argument&) {
       // The sequence admits no path (its lenses do not meet): it bounds nothing.
     }
     ++out.sequences;
   }
-  if (bound < std::numeric_limits<double>::infinity()) out.lower_bound = bound;
-  else out.note = "no sequence gave a bound";
+  if (std::isfinite(bound)) out.lower_bound = bound;
+  else out.note = "no sequence gave a finite bound";
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "cellfly/geometry/exact_coverage.hpp"
 #include "cellfly/geometry/length_bounds.hpp"
 #include "cellfly/verify/bound_over_sequences.hpp"
+#include "cellfly/verify/dual_bound.hpp"
 
 namespace cellfly::verify {
 
@@ -321,7 +322,7 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
     best.lower_bound = bound.lower_bound;
     best.lower_bound_note = bound.note;
     best.proved = best.feasible && bound.lower_bound &&
-                  best.upper_bound - *bound.lower_bound <= kOptimalityTolerance * best.upper_bound;
+                  std::nextafter(best.upper_bound - *bound.lower_bound, kInf) <= kOptimalityTolerance * best.upper_bound;
     out.optimum = std::move(best);
     if (opt.length > 0.0) out.gap = (out.length - opt.length) / opt.length;
   }
@@ -334,7 +335,10 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
     for (int k : traj.sequence) problem.disks.push_back(disks[static_cast<std::size_t>(k)]);
     try {
       const core::sequence_exact::SequenceOptimum so = core::sequence_exact::solve_sequence_exactly(problem);
-      out.sequence_optimum = SequenceOptimumCheck{so.length, so.lower_bound, so.length, so.certified, so.points};
+      // The bound again on the problem itself (the solver takes its own on a translated copy).
+      const double lower = std::min(so.length, dual_bound_from_path(problem, so.points).lower_bound);
+      const bool certified = so.length - lower <= kOptimalityTolerance * so.length;
+      out.sequence_optimum = SequenceOptimumCheck{so.length, lower, so.length, certified, so.points};
     } catch (const std::invalid_argument& e) {
       out.warnings.push_back(std::string("the given sequence admits no path between the end points: ") + e.what());
     }

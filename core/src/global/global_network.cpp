@@ -60,7 +60,7 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
     if (degenerate_reason_.empty()) degenerate_reason_ = "inconsistent decomposition";
     return;
   }
-  disks_ = {};  // the decomposition holds them, in the same order
+  std::vector<Disk>().swap(disks_);  // the decomposition holds them, in the same order
 }
 
 const std::vector<Disk>& GlobalNetwork::all_disks() const { return degenerate() ? disks_ : dec_.disks; }

@@ -175,17 +175,19 @@ Magnitude difference<Magnitude>(double x, double y) {
 
 // 4 |power of the power vertex of (a, b, c)|^2-scaled: |N|^2 - 4 ra^2 det^2, whose sign is
 // that of the power (N = 2 det (vertex - a)); a polynomial in the input doubles.
+// The weights w are the radii squared as the triangulation has them (r * r rounded to nearest),
+// computed by the caller outside any rounding-mode scope.
 template <class NT>
-NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c) {
+NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c, const std::array<double, 3>& w) {
   const NT ux = difference<NT>(b.center.x(), a.center.x());
   const NT uy = difference<NT>(b.center.y(), a.center.y());
   const NT vx = difference<NT>(c.center.x(), a.center.x());
   const NT vy = difference<NT>(c.center.y(), a.center.y());
-  // The weights as the triangulation has them (r * r rounded), so that this classification and
-  // the triangulation's grouping of faces speak of the same power diagram.
-  const NT ra2 = NT(a.radius * a.radius);
-  const NT alpha = ux * ux + uy * uy + ra2 - NT(b.radius * b.radius);
-  const NT beta = vx * vx + vy * vy + ra2 - NT(c.radius * c.radius);
+  // The weights as the triangulation has them, so that this classification and the
+  // triangulation's grouping of faces speak of the same power diagram.
+  const NT ra2 = NT(w[0]);
+  const NT alpha = ux * ux + uy * uy + ra2 - NT(w[1]);
+  const NT beta = vx * vx + vy * vy + ra2 - NT(w[2]);
   const NT det = ux * vy - uy * vx;
   const NT nx = alpha * vy - beta * uy;
   const NT ny = beta * ux - alpha * vx;
@@ -215,7 +217,10 @@ int polynomial_sign(const Fn& fn) {
 // The exact side of the power vertex of three disks: -1 inside them, 0 on their three circles
 // (a point they all pass through), +1 outside.
 int power_vertex_side(const Disk& a, const Disk& b, const Disk& c) {
-  return polynomial_sign([&](auto zero) { return scaled_vertex_power<decltype(zero)>(a, b, c); });
+  // Squared here, in round-to-nearest: inside polynomial_sign's interval stage the rounding
+  // mode is upward, and r * r there would be another weight.
+  const std::array<double, 3> w{a.radius * a.radius, b.radius * b.radius, c.radius * c.radius};
+  return polynomial_sign([&](auto zero) { return scaled_vertex_power<decltype(zero)>(a, b, c, w); });
 }
 
 // One end of a power edge: none (the edge is unbounded that way), or a power vertex inside
@@ -414,7 +419,7 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
     std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k]), keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k + 1]),
               [](const auto& x, const auto& y) { return x.first < y.first; });
   }
-  bucket = {};
+  std::vector<std::size_t>().swap(bucket);
   // Power vertices, once per class of faces with the same power vertex (four or more sites on
   // one power circle: CGAL's exact predicate), each classified exactly.
   std::vector<EdgeEnd> face_end;
@@ -448,7 +453,7 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       const auto& opposite = g->vertex(g->index(f))->point();
       if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
     }
-    vertex_error = {};
+    std::vector<double>().swap(vertex_error);
     // Each class is represented by its first face (the order of the faces does not depend on
     // memory addresses; the order in which the edges joined them does).
     face_class.resize(face_end.size());
