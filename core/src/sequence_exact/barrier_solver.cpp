@@ -54,8 +54,13 @@ class Barrier {
       }
       // Two valid bounds: the barrier's dual estimate, and the directions of the current
       // path's legs (tight once the points sit at the optimum's corners).
-      out.lower_bound = std::max({out.lower_bound, dual_lower_bound(p_, dual_estimate()),
-                                  dual_lower_bound(p_, leg_directions(p_, u_))});
+      for (std::vector<Vec2> y : {dual_estimate(), leg_directions(p_, u_)}) {
+        const double bound = dual_lower_bound(p_, y);
+        if (bound > out.lower_bound) {
+          out.lower_bound = bound;
+          out.dual = std::move(y);
+        }
+      }
       if (out.length - out.lower_bound <= o_.gap_tolerance * out.length || mu_ < floor_mu) break;
       mu_ *= 0.1;
     }

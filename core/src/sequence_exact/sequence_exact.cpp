@@ -52,8 +52,13 @@ SequenceOptimum solve_sequence_exactly(const SequenceProblem& problem, const Seq
   const BendPointPath graph = shortest_bend_point_path(p);
   out.graph_nodes = graph.nodes;
   double bound = -std::numeric_limits<double>::infinity();
+  // The reported bound: the same directions y, evaluated on the problem as given (the centred
+  // copy's coordinates are rounded differences, so its bound is not one of the original).
+  double proved = -std::numeric_limits<double>::infinity();
   if (graph.found) {
-    bound = dual_lower_bound(p, leg_directions(p, graph.points));
+    const std::vector<Vec2> y = leg_directions(p, graph.points);
+    bound = dual_lower_bound(p, y);
+    proved = dual_lower_bound(problem, y);
     out.points = graph.points;
     out.length = graph.length;
     out.solver = SequenceSolver::BendPointGraph;
@@ -62,13 +67,14 @@ SequenceOptimum solve_sequence_exactly(const SequenceProblem& problem, const Seq
     const BarrierResult barrier = solve_by_barrier(p);
     out.newton_steps = barrier.newton_steps;
     bound = std::max(bound, barrier.lower_bound);
+    if (!barrier.dual.empty()) proved = std::max(proved, dual_lower_bound(problem, barrier.dual));
     if (!graph.found || barrier.length < graph.length) {
       out.points = barrier.points;
       out.length = barrier.length;
       out.solver = SequenceSolver::Barrier;
     }
   }
-  out.lower_bound = std::min(bound, out.length);
+  out.lower_bound = std::min(proved, out.length);
   out.certified = close_enough(out.length, bound);
   for (Vec2& u : out.points) u += problem.start;
   out.points.front() = problem.start;

@@ -16,6 +16,7 @@ struct BarrierResult {
   std::vector<Vec2> points;  ///< u_0..u_N, strictly inside the lenses that have an interior
   double length = 0.0;
   double lower_bound = 0.0;  ///< dual bound (dual_bound.hpp) from the barrier's dual estimate
+  std::vector<Vec2> dual;    ///< the y that gives lower_bound (empty when none did)
   int stages = 0;
   int newton_steps = 0;
 };
