@@ -9,7 +9,6 @@
 #include "cellfly/core/scenario_error.hpp"
 #include "cellfly/core/sequence_exact/sequence_exact.hpp"
 #include "cellfly/core/sequence_problem.hpp"
-#include "cellfly/verify/dual_bound.hpp"
 
 namespace cellfly::verify {
 
@@ -42,10 +41,7 @@ SequencesBound lower_bound_over_sequences(const core::Scenario& scenario, const 
   for (const core::paper::EvaluatedSequence& s : search.evaluated) {
     const core::SequenceProblem problem = core::make_sequence_problem(scenario, s.sequence);
     try {
-      // The solver's own bound is taken on its translated copy of the problem: the bound is
-      // evaluated again on the problem itself, at the solver's path (one rigorous routine).
-      const core::sequence_exact::SequenceOptimum so = core::sequence_exact::solve_sequence_exactly(problem);
-      bound = std::min(bound, dual_bound_from_path(problem, so.points).lower_bound);
+      bound = std::min(bound, core::sequence_exact::solve_sequence_exactly(problem).lower_bound);
     } catch (const std::invalid_argument&) {
       // The sequence admits no path (its lenses do not meet): it bounds nothing.
     }

@@ -12,7 +12,6 @@
 #include "cellfly/geometry/exact_coverage.hpp"
 #include "cellfly/geometry/length_bounds.hpp"
 #include "cellfly/verify/bound_over_sequences.hpp"
-#include "cellfly/verify/dual_bound.hpp"
 
 namespace cellfly::verify {
 
@@ -335,10 +334,7 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
     for (int k : traj.sequence) problem.disks.push_back(disks[static_cast<std::size_t>(k)]);
     try {
       const core::sequence_exact::SequenceOptimum so = core::sequence_exact::solve_sequence_exactly(problem);
-      // The bound again on the problem itself (the solver takes its own on a translated copy).
-      const double lower = std::min(so.length, dual_bound_from_path(problem, so.points).lower_bound);
-      const bool certified = so.length - lower <= kOptimalityTolerance * so.length;
-      out.sequence_optimum = SequenceOptimumCheck{so.length, lower, so.length, certified, so.points};
+      out.sequence_optimum = SequenceOptimumCheck{so.length, so.lower_bound, so.length, so.certified, so.points};
     } catch (const std::invalid_argument& e) {
       out.warnings.push_back(std::string("the given sequence admits no path between the end points: ") + e.what());
     }
