@@ -147,7 +147,7 @@ void run_campaign_command(const CampaignArgs& a) {
   if (a.o_methods->count()) config.methods = a.methods;
   if (a.o_shard->count()) shard = verify::parse_shard(a.shard);
   verify::validate(config);
-  const core::MethodOptions method_options = config.method_options;
+  const core::MethodParameters method_options = config.method_options;
   const verify::MethodRunners runners = verify::MethodRunners::standard(method_options);
   runners.require(config.methods);
 
@@ -213,13 +213,13 @@ void add_campaign_command(CLI::App& app) {
   cmd->require_subcommand(0, 1);
   cmd->add_option("--config", args->config_file, "campaign JSON (the keys of DIR/campaign.json); options below override");
   args->o_instances = cmd->add_option("--instances", args->instances, "instances per station count (default 20)")
-                          ->check(CLI::PositiveNumber);
+                          ->check(positive_number());
   args->o_stations = cmd->add_option("--stations", args->stations, "station counts L1,L2,... (default 10,20)")
                          ->delimiter(',')
-                         ->check(CLI::PositiveNumber);
+                         ->check(positive_number());
   args->o_layout = cmd->add_option("--layout", args->layout, "uniform (default) or hex")
                        ->check(CLI::IsMember({"uniform", "hex"}));
-  args->o_radius = cmd->add_option("--radius", args->radius, "coverage radius, m (default 500)")->check(CLI::PositiveNumber);
+  args->o_radius = cmd->add_option("--radius", args->radius, "coverage radius, m (default 500)")->check(positive_number());
   args->o_seed = cmd->add_option("--seed", args->seed, "campaign seed (default 1)");
   std::string known;
   for (const std::string& n : verify::MethodRunners::standard({}).names()) known += (known.empty() ? "" : ", ") + n;

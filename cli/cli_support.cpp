@@ -1,5 +1,7 @@
 #include "cli_support.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -8,6 +10,19 @@
 #include "cellfly/core/io/atomic_file.hpp"
 
 namespace cellfly::cli {
+
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x) || !(x > 0.0)) {
+          return "must be a positive number, got \"" + text + "\"";
+        }
+        return {};
+      },
+      "POSITIVE");
+}
 
 std::filesystem::path scenarios_dir() {
   if (const char* env = std::getenv("CELLFLY_DATA"); env != nullptr && *env != '\0') return env;
@@ -37,34 +52,52 @@ void write_text(const std::string& path, const std::string& text) {
 
 void PlanOptionSet::add_to(CLI::App& cmd) {
   std::string names;
-  for (const core::MethodInfo& m : core::method_list()) names += (names.empty() ? "" : ", ") + m.name;
-  cmd.add_option("--method", method, "planning method: " + names)->capture_default_str();
-  cmd.add_option("--tolerance", options.tolerance, "relative stopping tolerance of the handover iteration")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--max-iterations", options.max_iterations, "cap on sweeps per sequence")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd.add_flag("--no-bound", no_bound, "paper: enumerate every sequence (no branch and bound)");
-  cmd.add_flag("--no-optimum-floor", no_optimum_floor,
-               "paper: branch and bound on the prefix bounds alone (no union-optimum floor or seeded incumbent)");
-  cmd.add_option("--max-sequences", options.max_sequences, "paper: cap on candidate sequences evaluated")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--q", options.quantisation, "method2: quantisation points per handover region")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--global-search", options.global_search,
-                 "global: auto (one query over the navigation mesh, several by the network), intervals or corners")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "intervals", "corners"}));
+  for (const core::MethodDescription& m : core::method_descriptions()) names += (names.empty() ? "" : ", ") + m.name;
+  cmd.add_option("--method", method, "planning method: " + names + " (cellfly methods lists them)")->capture_default_str();
+  for (const core::MethodDescription& m : core::method_descriptions()) {
+    for (const core::ParameterSpec& p : m.parameters) {
+      // A parameter shared with an earlier method has its flag in that method's group.
+      const bool shared = std::any_of(flags_.begin(), flags_.end(), [&](const Flag& f) { return f.spec->name == p.name; });
+      if (shared) continue;
+      Flag& f = flags_.emplace_back();
+      f.spec = &p;
+      const std::string group = m.name + " parameters";
+      if (p.kind == core::ParameterKind::Switch) {
+        f.negated = std::get<bool>(p.default_value);
+        const std::string help = (f.negated ? "turn off " : "turn on ") + p.help;
+        f.option = cmd.add_flag(p.cli_flag(), f.set, help)->group(group);
+      } else {
+        const std::string help = p.help + " (default " + core::to_string(p.default_value) + "; " + p.range_text() + ")";
+        f.option = cmd.add_option(p.cli_flag(), f.text, help)->group(group);
+        f.option->type_name(p.kind == core::ParameterKind::Real    ? "REAL"
+                            : p.kind == core::ParameterKind::Count ? "INT"
+                                                                   : "WORD");
+      }
+    }
+  }
 }
 
-core::MethodOptions PlanOptionSet::resolved() const {
-  core::MethodOptions o = options;
-  o.branch_and_bound = !no_bound;
-  o.optimum_floor = !no_optimum_floor;
-  return o;
+core::MethodParameters PlanOptionSet::resolved() const {
+  const core::MethodDescription& chosen = core::method_description(method);
+  core::MethodParameters parameters;
+  for (const Flag& f : flags_) {
+    if (f.option->count() == 0) continue;
+    const std::string flag = f.spec->cli_flag();
+    if (chosen.parameter(f.spec->name) == nullptr) {
+      std::cerr << "cellfly: warning: " << flag << " is not a parameter of method " << method << "; ignored\n";
+      continue;
+    }
+    try {
+      if (f.spec->kind == core::ParameterKind::Switch) {
+        parameters.set(f.spec->name, !f.negated);
+      } else {
+        parameters.set(f.spec->name, f.spec->parse(f.text, flag));
+      }
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  return parameters;
 }
 
 std::string plan_summary(const core::PlanResult& r, const core::Scenario& sc) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,10 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// A CLI11 check that the value is a finite number > 0, with a short message (CLI11's own
+/// PositiveNumber prints the range up to the largest double in full).
+CLI::Validator positive_number();
 
 /// The bundled scenarios folder: $CELLFLY_DATA, ./examples/scenarios, or the source tree's.
 std::filesystem::path scenarios_dir();
@@ -47,14 +52,25 @@ class InterruptedError : public std::runtime_error {
   int exit_code_;
 };
 
-/// Method options shared by every command that plans.
-struct PlanOptionSet {
+/// The method and its parameters, for every command that plans: --method and one flag per
+/// parameter of core::method_descriptions(), grouped by method in the help.
+class PlanOptionSet {
+ public:
   std::string method = "paper";
-  core::MethodOptions options;
-  bool no_bound = false;
-  bool no_optimum_floor = false;
   void add_to(CLI::App& cmd);
-  [[nodiscard]] core::MethodOptions resolved() const;
+  /// The parameters given, checked (UsageError naming the flag otherwise). A parameter that
+  /// `method` does not have is ignored with a warning on stderr.
+  [[nodiscard]] core::MethodParameters resolved() const;
+
+ private:
+  struct Flag {
+    const core::ParameterSpec* spec = nullptr;
+    CLI::Option* option = nullptr;
+    std::string text;     // the value given
+    bool negated = false; // a switch that is on by default, given as --no-...
+    bool set = false;
+  };
+  std::deque<Flag> flags_;  // CLI11 keeps pointers to text and set
 };
 
 /// A human summary of one plan, a few lines.

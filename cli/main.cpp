@@ -5,6 +5,7 @@
 #include "cellfly/core/io/atomic_file.hpp"
 #include "cellfly/core/scenario_error.hpp"
 #include "cellfly/geometry/huge_pages.hpp"
+#include "argument_spelling.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 
@@ -21,7 +22,9 @@ int main(int argc, char** argv) {
   cellfly::cli::add_reproduce_command(app);
   cellfly::cli::add_generate_command(app);
   cellfly::cli::add_check_command(app);
+  cellfly::cli::add_methods_command(app);
   try {
+    cellfly::cli::check_spelling(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -21,8 +21,8 @@ struct VerifyArgs {
 
 void run_verify(const VerifyArgs& a) {
   const core::Scenario sc = core::load_scenario(a.scenario);
-  const core::MethodOptions o = a.plan.resolved();
-  const core::paper::SequenceSearchOptions search = core::paper_search_options(o);
+  const core::MethodParameters o = a.plan.resolved();
+  const core::paper::SequenceSearchOptions search = core::paper::paper_search_options(o);
   verify::VerifyOptions options;
   options.max_sequences = a.sequences;
   verify::VerificationReport report;

@@ -12,8 +12,8 @@
 namespace cellfly::cli::reproduce {
 
 TimedPlan timed_plan(const std::string& method, const core::Scenario& scenario, int quantisation) {
-  core::MethodOptions options;
-  options.quantisation = quantisation;
+  core::MethodParameters options;
+  options.set("quantisation", static_cast<long long>(quantisation));
   auto planner = core::make_planner(method, options);
   const auto t0 = std::chrono::steady_clock::now();
   TimedPlan p{planner->plan(scenario), 0.0};
@@ -22,7 +22,7 @@ TimedPlan timed_plan(const std::string& method, const core::Scenario& scenario, 
 }
 
 std::string exact_method() {
-  for (const core::MethodInfo& m : core::method_list()) {
+  for (const core::MethodDescription& m : core::method_descriptions()) {
     if (m.name == "global") return "global";
   }
   return "visibility";
@@ -30,7 +30,7 @@ std::string exact_method() {
 
 std::vector<std::string> compared_methods() {
   std::vector<std::string> names{"paper", "method1", "method2"};
-  for (const core::MethodInfo& m : core::method_list()) {
+  for (const core::MethodDescription& m : core::method_descriptions()) {
     if (m.name == "visibility" || m.name == "global") names.push_back(m.name);
   }
   return names;

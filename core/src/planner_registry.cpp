@@ -2,52 +2,82 @@
 
 #include <stdexcept>
 
-#include "cellfly/core/baselines/method1_planner.hpp"
-#include "cellfly/core/baselines/method2_planner.hpp"
-#include "cellfly/core/global/global_planner.hpp"
-#include "cellfly/core/paper/paper_planner.hpp"
-#include "cellfly/core/visibility/visibility_planner.hpp"
+#include "cellfly/core/baselines/baseline_methods.hpp"
+#include "cellfly/core/global/global_method.hpp"
+#include "cellfly/core/paper/paper_method.hpp"
+#include "cellfly/core/text/nearest_name.hpp"
+#include "cellfly/core/visibility/visibility_method.hpp"
 
 namespace cellfly::core {
 
-std::vector<MethodInfo> method_list() {
-  return {
-      {"paper", "the paper's Algorithm 1 (Yang et al. 2021): sequence search with branch and bound, alternating handover iteration"},
-      {"visibility", "reference exact optimum: visibility graph on the corners of the coverage union, A*"},
-      {"method1", "baseline Method I of Zhang, Zeng and Zhang (2019): centre-distance Dijkstra picks one sequence, handovers optimised exactly"},
-      {"method2", "baseline Method II of Zhang, Zeng and Zhang (2019): Q points per lens, joined when a disk contains both, Dijkstra"},
-      {"global", "exact shortest path in the coverage at network scale: a corner graph with landmark bounds, or an any-angle interval search"},
-  };
+namespace {
+
+// A method's parameter of the same name as another's must be the same parameter.
+bool same_parameter(const ParameterSpec& a, const ParameterSpec& b) {
+  return a.kind == b.kind && a.default_value == b.default_value && a.cli_flag() == b.cli_flag() &&
+         a.lower == b.lower && a.lower_open == b.lower_open && a.upper == b.upper && a.choices == b.choices;
 }
 
-paper::SequenceSearchOptions paper_search_options(const MethodOptions& o) {
-  paper::SequenceSearchOptions s;
-  s.branch_and_bound = o.branch_and_bound;
-  s.optimum_floor = o.optimum_floor;
-  s.max_sequences = o.max_sequences;
-  s.max_expansions = o.max_expansions;
-  s.iteration = {o.tolerance, o.max_iterations};
-  return s;
-}
-
-std::unique_ptr<Planner> make_planner(std::string_view name, const MethodOptions& o) {
-  if (name == "paper") return std::make_unique<paper::PaperPlanner>(paper_search_options(o));
-  if (name == "visibility") return std::make_unique<visibility::VisibilityPlanner>();
-  if (name == "method1") return std::make_unique<baselines::Method1Planner>();
-  if (name == "method2") {
-    baselines::Method2Options m;
-    m.quantisation = o.quantisation;
-    return std::make_unique<baselines::Method2Planner>(m);
+std::vector<ParameterSpec> collect_parameters(const std::vector<MethodDescription>& methods) {
+  std::vector<ParameterSpec> all;
+  for (const MethodDescription& m : methods) {
+    for (const ParameterSpec& p : m.parameters) {
+      bool seen = false;
+      for (const ParameterSpec& q : all) {
+        if (q.name != p.name) continue;
+        if (!same_parameter(p, q)) throw std::logic_error("method parameter " + p.name + " is described twice, differently");
+        seen = true;
+      }
+      if (!seen) all.push_back(p);
+    }
   }
-  if (name == "global") {
-    if (o.global_search == "auto") return std::make_unique<global::GlobalPlanner>();
-    if (o.global_search == "intervals") return std::make_unique<global::GlobalPlanner>(global::GlobalOptions::Search::Intervals);
-    if (o.global_search == "corners") return std::make_unique<global::GlobalPlanner>(global::GlobalOptions::Search::Corners);
-    throw std::invalid_argument("unknown global search \"" + o.global_search + "\" (known: auto, intervals, corners)");
+  return all;
+}
+
+}  // namespace
+
+// The one registration of each method.
+const std::vector<MethodDescription>& method_descriptions() {
+  static const std::vector<MethodDescription> methods = {
+      paper::paper_method(),          visibility::visibility_method(), baselines::method1_method(),
+      baselines::method2_method(),    global::global_method(),
+  };
+  return methods;
+}
+
+const std::vector<ParameterSpec>& all_parameters() {
+  static const std::vector<ParameterSpec> all = collect_parameters(method_descriptions());
+  return all;
+}
+
+const ParameterSpec* find_parameter(std::string_view name) {
+  for (const ParameterSpec& p : all_parameters()) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+const ParameterSpec* MethodDescription::parameter(std::string_view wanted) const {
+  for (const ParameterSpec& p : parameters) {
+    if (p.name == wanted) return &p;
+  }
+  return nullptr;
+}
+
+const MethodDescription& method_description(std::string_view name) {
+  std::vector<std::string> names;
+  for (const MethodDescription& m : method_descriptions()) {
+    if (m.name == name) return m;
+    names.push_back(m.name);
   }
   std::string known;
-  for (const MethodInfo& m : method_list()) known += (known.empty() ? "" : ", ") + m.name;
-  throw std::invalid_argument("unknown method \"" + std::string(name) + "\" (known: " + known + ")");
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown method \"" + std::string(name) + "\"" + did_you_mean(name, names) +
+                              " (known: " + known + ")");
+}
+
+std::unique_ptr<Planner> make_planner(std::string_view name, const MethodParameters& parameters) {
+  return method_description(name).make(parameters);
 }
 
 }  // namespace cellfly::core

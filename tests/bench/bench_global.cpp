@@ -164,10 +164,7 @@ struct Timed {
 Timed timed_plan(const std::string& method, const Scenario& sc, unsigned seconds) {
   const auto text = in_child(
       [&] {
-        MethodOptions o;
-        o.quantisation = 8;
-        o.branch_and_bound = true;
-        auto planner = make_planner(method, o);
+        auto planner = make_planner(method);
         try {
           (void)planner->plan(sc);  // warm-up: the process's first plan pays for page faults and lazy set-up
           const double t0 = cpu_seconds();

@@ -208,8 +208,8 @@ TEST(Registry, BaselinesByName) {
     EXPECT_EQ(planner->name(), name);
     EXPECT_NEAR(planner->plan(make_scenario({{0.0, 0.0}, {1.5, 0.0}}, 1.0, {-0.5, 0.0}, {2.0, 0.0})).length, 2.5, 1e-12);
   }
-  MethodOptions o;
-  o.quantisation = 1;
+  MethodParameters o;
+  o.set("quantisation", 1LL);
   const Scenario sc = make_scenario({{0.0, 0.0}, {1.6, 0.0}}, 1.0, {0.0, -0.9}, {1.6, -0.9});
   EXPECT_NEAR(make_planner("method2", o)->plan(sc).length, 2.0 * std::sqrt(1.45), 1e-12);
 }

@@ -42,13 +42,55 @@ TEST(CampaignConfigJson, RoundTrips) {
   c.layout.layout = core::Layout::Hex;
   c.layout.radius = 420.5;
   c.layout.isd = 700.0;
-  c.method_options.max_sequences = 123;
-  c.method_options.branch_and_bound = false;
+  c.method_options.set("max_sequences", 123LL);
+  c.method_options.set("branch_and_bound", false);
+  c.method_options.set("global_search", std::string("corners"));
   const CampaignConfig back = campaign_config_from_json(to_json(c), "test");
   EXPECT_EQ(to_json(back), to_json(c));
   EXPECT_EQ(back.seed, c.seed);
   EXPECT_EQ(back.layout.layout, core::Layout::Hex);
-  EXPECT_EQ(back.method_options.max_sequences, 123u);
+  EXPECT_EQ(back.method_options.count("max_sequences"), 123);
+  EXPECT_FALSE(back.method_options.enabled("branch_and_bound"));
+  EXPECT_EQ(back.method_options.choice("global_search"), "corners");
+}
+
+// method_options takes every parameter of every method (the one table of
+// core::method_descriptions()), each checked against its kind and range.
+TEST(CampaignConfigJson, MethodOptionsFollowTheMethodTable) {
+  const CampaignConfig c = campaign_config_from_json(
+      {{"method_options", {{"tolerance", 1e-9}, {"quantisation", 3}, {"max_expansions", 50}, {"optimum_floor", false}}}},
+      "t");
+  EXPECT_EQ(c.method_options.real("tolerance"), 1e-9);
+  EXPECT_EQ(c.method_options.count("quantisation"), 3);
+  EXPECT_EQ(c.method_options.count("max_expansions"), 50);
+  EXPECT_FALSE(c.method_options.enabled("optimum_floor"));
+  EXPECT_TRUE(c.method_options.enabled("branch_and_bound"));  // not given: the default
+  // A whole number is a valid real.
+  EXPECT_EQ(campaign_config_from_json({{"method_options", {{"tolerance", 1}}}}, "t").method_options.real("tolerance"), 1.0);
+  const auto message = [](const nlohmann::json& options) {
+    try {
+      (void)campaign_config_from_json({{"method_options", options}}, "c.json");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({{"quantisaton", 3}}).rfind("c.json: method_options: unknown method parameter \"quantisaton\" "
+                                                "(did you mean \"quantisation\"?)",
+                                                0),
+            0u)
+      << message({{"quantisaton", 3}});
+  EXPECT_EQ(message({{"quantisation", 0}}), "c.json: method_options: quantisation must be a whole number >= 1 and <= "
+                                            "2147483647, got 0");
+  EXPECT_EQ(message({{"quantisation", 2.5}}),
+            "c.json: method_options: quantisation must be a whole number >= 1 and <= 2147483647, got 2.5");
+  EXPECT_EQ(message({{"tolerance", -1.0}}), "c.json: method_options: tolerance must be a number > 0, got -1");
+  EXPECT_EQ(message({{"branch_and_bound", 1}}),
+            "c.json: method_options: branch_and_bound must be on or off (true or false), got 1");
+  EXPECT_EQ(message({{"global_search", "corner"}}),
+            "c.json: method_options: global_search must be auto, intervals or corners, got \"corner\" (did you mean "
+            "\"corners\"?)");
+  EXPECT_EQ(message(nlohmann::json::array()), "c.json: \"method_options\" must be an object");
 }
 
 TEST(CampaignConfigJson, DefaultsForMissingKeysAndErrorsForBadOnes) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <variant>
 
 #include "cellfly/core/generators/rng.hpp"
 
@@ -69,9 +70,43 @@ void validate(const CampaignConfig& c) {
   }
 }
 
+namespace {
+
+// Every parameter of every method, with the value the config gives or its default.
+json method_options_to_json(const core::MethodParameters& parameters) {
+  json out = json::object();
+  for (const core::ParameterSpec& spec : core::all_parameters()) {
+    std::visit([&](const auto& v) { out[spec.name] = v; }, parameters.value(spec.name));
+  }
+  return out;
+}
+
+// A JSON value as the kind of value the parameter `name` takes; the kind and the range are
+// then checked by MethodParameters::set. Unknown names are left to it too.
+core::ParameterValue parameter_value(const std::string& name, const json& v) {
+  const core::ParameterSpec* spec = core::find_parameter(name);
+  if (spec == nullptr) return v.is_string() ? core::ParameterValue(v.get<std::string>()) : core::ParameterValue(false);
+  switch (spec->kind) {
+    case core::ParameterKind::Switch:
+      if (v.is_boolean()) return v.get<bool>();
+      break;
+    case core::ParameterKind::Count:
+      if (v.is_number_integer()) return v.get<long long>();
+      break;
+    case core::ParameterKind::Real:
+      if (v.is_number()) return v.get<double>();
+      break;
+    case core::ParameterKind::Choice:
+      if (v.is_string()) return v.get<std::string>();
+      break;
+  }
+  return v.dump();
+}
+
+}  // namespace
+
 json to_json(const CampaignConfig& c) {
   const core::LayoutOptions& g = c.layout;
-  const core::MethodOptions& m = c.method_options;
   return {
       {"instances", c.instances},
       {"stations", c.stations},
@@ -85,14 +120,7 @@ json to_json(const CampaignConfig& c) {
         {"isd", g.isd},
         {"jitter", g.jitter},
         {"hole_probability", g.hole_probability}}},
-      {"method_options",
-       {{"tolerance", m.tolerance},
-        {"max_iterations", m.max_iterations},
-        {"branch_and_bound", m.branch_and_bound},
-        {"optimum_floor", m.optimum_floor},
-        {"max_sequences", m.max_sequences},
-        {"max_expansions", m.max_expansions},
-        {"quantisation", m.quantisation}}},
+      {"method_options", method_options_to_json(c.method_options)},
   };
 }
 
@@ -185,25 +213,14 @@ CampaignConfig campaign_config_from_json(const json& doc, const std::string& sou
   }
   if (doc.contains("method_options")) {
     const json& m = doc["method_options"];
-    r.only(m, "\"method_options\"",
-           {"tolerance", "max_iterations", "branch_and_bound", "optimum_floor", "max_sequences", "max_expansions",
-            "quantisation"});
-    core::MethodOptions& o = c.method_options;
-    r.number(m, "tolerance", o.tolerance);
-    r.integer(m, "max_iterations", o.max_iterations);
-    if (m.contains("branch_and_bound")) {
-      if (!m["branch_and_bound"].is_boolean()) r.fail("\"branch_and_bound\" must be true or false");
-      o.branch_and_bound = m["branch_and_bound"].get<bool>();
+    if (!m.is_object()) r.fail("\"method_options\" must be an object");
+    for (const auto& [key, value] : m.items()) {
+      try {
+        c.method_options.set(key, parameter_value(key, value));
+      } catch (const std::invalid_argument& e) {
+        r.fail(std::string("method_options: ") + e.what());
+      }
     }
-    if (m.contains("optimum_floor")) {
-      if (!m["optimum_floor"].is_boolean()) r.fail("\"optimum_floor\" must be true or false");
-      o.optimum_floor = m["optimum_floor"].get<bool>();
-    }
-    r.unsigned_number(m, "max_sequences", o.max_sequences);
-    r.unsigned_number(m, "max_expansions", o.max_expansions);
-    long q = o.quantisation;
-    r.integer(m, "quantisation", q);
-    o.quantisation = static_cast<int>(q);
   }
   try {
     validate(c);

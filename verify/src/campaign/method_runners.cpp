@@ -7,17 +7,17 @@
 
 namespace cellfly::verify {
 
-MethodRunners MethodRunners::standard(const core::MethodOptions& options) {
+MethodRunners MethodRunners::standard(const core::MethodParameters& options) {
   MethodRunners runners;
-  for (const core::MethodInfo& m : core::method_list()) {
-    runners.add(m.name, [name = m.name, options](const core::Scenario& sc) {
-      return MethodRun{core::make_planner(name, options)->plan(sc), std::nullopt};
+  for (const core::MethodDescription& m : core::method_descriptions()) {
+    runners.add(m.name, [&m, options](const core::Scenario& sc) {
+      return MethodRun{m.make(options)->plan(sc), std::nullopt};
     });
   }
   // "nlp": the exact optimum of the sequence the paper method chose; its certified gap is the
   // paper method's proved relative gap on that sequence ((upper - lower) / upper of the rigorous bracket).
   runners.add("nlp", [options](const core::Scenario& sc) {
-    const core::paper::SequenceSearchOptions search = core::paper_search_options(options);
+    const core::paper::SequenceSearchOptions search = core::paper::paper_search_options(options);
     VerifyOptions verify_options;
     verify_options.max_sequences = 1;
     const VerificationReport report = verify_scenario(sc, search, verify_options);

@@ -31,7 +31,7 @@ struct CampaignConfig {
   core::LayoutOptions layout;                  ///< layout kind and geometry (its `stations` is ignored)
   std::uint64_t seed = 1;
   std::vector<std::string> methods{"paper"};   ///< in the order of the rows
-  core::MethodOptions method_options;
+  core::MethodParameters method_options;  ///< every method reads its own
 
   [[nodiscard]] std::size_t total_instances() const { return instances * stations.size(); }
   [[nodiscard]] std::size_t total_pairs() const { return total_instances() * methods.size(); }

@@ -27,9 +27,9 @@ using MethodRunner = std::function<MethodRun(const core::Scenario&)>;
 /// The methods a campaign can run, by name.
 class MethodRunners {
  public:
-  /// Every planner of core::method_list() (through core::make_planner with `options`), plus
+  /// Every method of core::method_descriptions(), each with its parameters from `options`, plus
   /// the verify layer's methods (see the .cpp: where "nlp" plugs in).
-  static MethodRunners standard(const core::MethodOptions& options);
+  static MethodRunners standard(const core::MethodParameters& options);
 
   /// Adds or replaces a method.
   void add(const std::string& name, MethodRunner runner);
