@@ -5,6 +5,8 @@
 #include <deque>
 #include <unordered_map>
 
+#include "cellfly/geometry/tolerance.hpp"
+
 namespace cellfly::core {
 
 namespace {
@@ -17,7 +19,10 @@ std::vector<std::vector<int>> overlap_lists(const Scenario& sc) {
   if (n == 0) return adj;
   double rmax = 0.0;
   for (const Station& s : sc.stations) rmax = std::max(rmax, s.radius);
-  const double cell = std::max(2.0 * rmax, 1e-9);
+  // Two disks overlap up to their slack (geometry::disks_overlap), so the reach is a little over
+  // 2 rmax; the cell is a hair wider still, so that rounding in v / cell cannot put a pair two
+  // cells apart.
+  const double cell = std::max(2.0 * (rmax + geometry::slack(rmax)) * (1.0 + 1e-12), 1e-9);
   // Unsigned: the products wrap instead of overflowing (cells reach 5e11 at |x| = 1e9, R = 1e-3).
   auto key = [](long long ix, long long iy) {
     return static_cast<long long>(static_cast<unsigned long long>(ix) * 73856093ULL ^
