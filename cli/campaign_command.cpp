@@ -194,9 +194,8 @@ void run_campaign_command(const CampaignArgs& a) {
 
 void run_merge_command(const MergeArgs& a) {
   std::vector<fs::path> dirs(a.shards.begin(), a.shards.end());
-  ensure_folder(a.out);
-  const verify::CampaignOutcome outcome =
-      verify::merge_campaigns(dirs, a.out, [](const std::string& m) { std::cerr << "warning: " << m << '\n'; });
+  const verify::CampaignOutcome outcome = verify::merge_campaigns(
+      dirs, a.out, [](const std::string& m) { std::cerr << "warning: " << m << '\n'; }, [&] { ensure_folder(a.out); });
   print_summary(a.out);
   std::cout << "merged " << dirs.size() << " shard folders: " << outcome.pairs_done << " of " << outcome.pairs_total
             << " rows" << (outcome.complete ? "" : " (incomplete)") << "\nwrote "

@@ -13,8 +13,10 @@ function(cellfly_warnings target)
     endif()
   endif()
   if(CELLFLY_SANITIZE)
-    target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer
-                                            -fno-sanitize-recover=undefined)
+    # The instrumentation is for this build's own targets; an installed sanitizer build passes
+    # on only the link option, which its static libraries need for the runtime.
+    target_compile_options(${target} PUBLIC
+      "$<BUILD_INTERFACE:-fsanitize=address,undefined;-fno-omit-frame-pointer;-fno-sanitize-recover=undefined>")
     target_link_options(${target} PUBLIC -fsanitize=address,undefined)
   endif()
 endfunction()

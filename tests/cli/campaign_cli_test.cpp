@@ -86,6 +86,16 @@ TEST_F(CampaignCommand, ThreadsAndShardsGiveTheSameRows) {
   EXPECT_EQ(rows_without_time(root_ / "s0").size(), 1u + 3u);  // instances 0, 2, 4
 }
 
+// A merge that fails its checks leaves no output folder behind.
+TEST_F(CampaignCommand, FailedMergeCreatesNoFolder) {
+  ASSERT_EQ(campaign("--shard 0/2 --out " + out("s0")).exit_code, 0);
+  const auto m = run_command(kExe + " campaign merge " + out("s0") + " " + out("s0") + " --out " + out("merged"));
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find("is given twice"), std::string::npos) << m.output;
+  EXPECT_FALSE(fs::exists(root_ / "merged"));
+  EXPECT_EQ(m.output.find("created folder"), std::string::npos) << m.output;
+}
+
 TEST_F(CampaignCommand, ResumeAfterAPartialRunGivesTheSameFile) {
   ASSERT_EQ(campaign("--out " + out("full")).exit_code, 0);
   fs::create_directories(root_ / "part");

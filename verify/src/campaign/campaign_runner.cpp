@@ -281,7 +281,8 @@ CampaignOutcome run_campaign(const CampaignConfig& c, const fs::path& out, const
 }
 
 CampaignOutcome merge_campaigns(const std::vector<fs::path>& shards, const fs::path& out,
-                                const std::function<void(const std::string&)>& on_warning) {
+                                const std::function<void(const std::string&)>& on_warning,
+                                const std::function<void()>& before_writing) {
   if (shards.empty()) throw std::invalid_argument("campaign merge: no shard folders given");
   if (fs::exists(out / kConfigFile) || fs::exists(out / kResultsFile)) {
     throw std::invalid_argument(out.string() + " already holds a campaign: merge into a new folder");
@@ -335,6 +336,7 @@ CampaignOutcome merge_campaigns(const std::vector<fs::path>& shards, const fs::p
   outcome.pairs_done = rows.size();
   outcome.failures = static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const CampaignRow& r) { return !r.feasible; }));
   outcome.complete = rows.size() >= outcome.pairs_total;
+  if (before_writing) before_writing();
   core::write_file_atomically(out / kConfigFile, stored_json(*config, Shard{}, shards).dump(2) + "\n");
   write_final(out, *config, Shard{}, std::move(rows), outcome.pairs_total);
   return outcome;

@@ -51,8 +51,11 @@ StoredCampaign read_stored_campaign(const std::filesystem::path& folder);
 /// Combines shard folders of one campaign into `out`, a folder identical to an unsharded run's
 /// (up to time_s and the header's host and date). The shards must share the config and count
 /// and be distinct; rows seen twice must agree. Returns the outcome (complete when every pair
-/// of the campaign is present). Throws std::invalid_argument on mismatched shards.
+/// of the campaign is present). Throws std::invalid_argument on mismatched shards, before
+/// anything is written; `before_writing` runs once every shard has been read and checked
+/// (e.g. to create `out`).
 CampaignOutcome merge_campaigns(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out,
-                                const std::function<void(const std::string&)>& on_warning = {});
+                                const std::function<void(const std::string&)>& on_warning = {},
+                                const std::function<void()>& before_writing = {});
 
 }  // namespace cellfly::verify
