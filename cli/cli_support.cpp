@@ -28,6 +28,13 @@ std::filesystem::path scenarios_dir() {
   if (const char* env = std::getenv("CELLFLY_DATA"); env != nullptr && *env != '\0') return env;
   const std::filesystem::path local = std::filesystem::path("examples") / "scenarios";
   if (std::filesystem::is_directory(local)) return local;
+  // An installed command: PREFIX/bin/cellfly and PREFIX/share/cellfly/scenarios.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "cellfly" / "scenarios";
+    if (std::filesystem::is_directory(installed)) return installed;
+  }
   return std::filesystem::path(CELLFLY_SOURCE_DIR) / "examples" / "scenarios";
 }
 

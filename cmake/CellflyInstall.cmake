@@ -26,6 +26,11 @@ endif()
 
 install(EXPORT cellflyTargets NAMESPACE cellfly:: DESTINATION ${cellfly_cmake_dir})
 
+# The bundled scenarios and trajectories, which the installed command finds beside itself
+# (cli_support.cpp, scenarios_dir) for `cellfly demo` and `cellfly reproduce`.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/scenarios ${PROJECT_SOURCE_DIR}/examples/trajectories
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/cellfly)
+
 # Static libraries carry their PRIVATE dependencies into the export as $<LINK_ONLY:...>
 # (CGAL for geometry, Ipopt and NLopt for verify): the config finds them only then.
 get_target_property(cellfly_library_type cellfly_core TYPE)

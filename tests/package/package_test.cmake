@@ -30,7 +30,7 @@ run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix}
 
 # What was installed: the command, the package files, and the public headers only.
 foreach(f bin/cellfly include/cellfly/core/planner_registry.hpp include/cellfly/geometry/lens.hpp
-          include/cellfly/verify/verifier.hpp)
+          include/cellfly/verify/verifier.hpp share/cellfly/scenarios/default.json)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -53,6 +53,13 @@ endforeach()
 set(make_program)
 if(MAKE_PROGRAM)
   set(make_program -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM})
+endif()
+
+# The installed command finds its bundled scenarios beside itself, from a folder with none.
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=CELLFLY_DATA ${prefix}/bin/cellfly demo --out ${WORK_DIR}/demo
+                WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "cellfly demo: ${prefix}/share/cellfly/scenarios/default.json")
+  message(FATAL_ERROR "installed cellfly demo did not use the installed scenarios (${rc}):\n${out}")
 endif()
 
 # The reference: the installed command, default method.
