@@ -60,6 +60,27 @@ TEST(CheckCommand, StraightLineLeavesTheCoverage) {
 
 // Stations 800 m apart on a line: the path through the centres, given with its sequence and
 // times as JSON, is feasible and optimal; the human summary goes to stdout.
+// 100 stations of radius 500 every 400 m on the x axis: over the 32 stations the search over
+// sequences takes, but a path as short as the 2000 m optimum reaches only the 7 with centres
+// up to x = 2500, so the optimum is proved on those.
+TEST(CheckCommand, OptimumIsProvedOnALargeNetworkThroughTheStationsWithinReach) {
+  TempDir dir;
+  std::string stations;
+  for (int i = 0; i < 100; ++i) stations += (i ? ", [" : "[") + std::to_string(400 * i) + ", 0]";
+  const auto sc = dir.write("line.json", "{\"stations\": [" + stations +
+                                             "], \"radius\": 500, \"start\": [0, 0], \"goal\": [2000, 0]}");
+  const auto tr = dir.write("straight.csv", "x,y\n0,0\n2000,0\n");
+  const CommandResult r = run_cellfly("check '" + sc.string() + "' '" + tr.string() + "' --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json doc = json::parse(r.out);
+  ASSERT_TRUE(doc.contains("optimum")) << doc.dump(2);
+  const json& opt = doc["optimum"];
+  EXPECT_TRUE(opt["proved"].get<bool>()) << opt.dump(2);
+  EXPECT_LE(opt["lower_bound"].get<double>(), 2000.0);
+  EXPECT_GE(opt["lower_bound"].get<double>(), 2000.0 * (1.0 - 1e-12));
+  EXPECT_GE(opt["upper_bound"].get<double>(), 2000.0);
+}
+
 TEST(CheckCommand, ChainThroughTheCentresWithSequenceAndTimes) {
   TempDir dir;
   const auto sc = dir.write("chain.json", R"({"stations": [{"id": "a", "x": 0, "y": 0}, {"id": "b", "x": 800, "y": 0},

@@ -105,5 +105,71 @@ TEST(BoundOverSequences, LargeNetworksAreNotSearched) {
   EXPECT_NE(b.note.find("32 stations"), std::string::npos) << b.note;
 }
 
+// s = (0,0), t = (10,0), reach 12: the ellipse has centre (5,0), semi-axes 6 and sqrt(11).
+// Unit disk at (5,5): its nearest point (5,4) has 2 sqrt(41) = 12.81 > 12, out (the bound
+// 2 sqrt(50) - 2 = 12.14 says so too). Unit disk at (5,4.3): (5,3.3) has 2 sqrt(35.89) = 11.98,
+// in. Radius 5 at (30,0): 30 + 20 - 10 = 40, out. Radius 1 at (-1.5,0): it holds the start, in.
+TEST(BoundOverSequences, StationsWithinReachOfTheEllipse) {
+  core::Scenario sc;
+  sc.start = {0.0, 0.0};
+  sc.goal = {10.0, 0.0};
+  sc.stations = {{"a", {5.0, 5.0}, 1.0}, {"b", {5.0, 4.3}, 1.0}, {"c", {30.0, 0.0}, 5.0}, {"d", {-1.5, 0.0}, 1.0}};
+  EXPECT_EQ(stations_within_reach(sc, 12.0), (std::vector<int>{1, 3}));
+  EXPECT_EQ(stations_within_reach(sc, 40.0), (std::vector<int>{0, 1, 2, 3}));  // 40 is not beyond 40
+}
+
+// 100 disks of radius 500 every 400 m along the x axis, start (0,0), goal (2000,0): the
+// straight segment is covered, so the optimum is 2000 m. With that upper bound only the disks
+// with x - 0 + x - 2000 - 1000 <= 2000, i.e. centres up to x = 2500 (7 of them), can carry a
+// path that short, and the search over their sequences bounds the optimum.
+TEST(BoundOverSequences, AnUpperBoundNarrowsALargeNetworkToTheReachableStations) {
+  std::vector<core::Vec2> sites;
+  for (int i = 0; i < 100; ++i) sites.push_back({400.0 * i, 0.0});
+  const core::Scenario sc = core::make_scenario(sites, 500.0, {0, 0}, {2000, 0});
+  EXPECT_FALSE(lower_bound_over_sequences(sc).lower_bound.has_value());  // 100 stations: not searched
+  const SequencesBound b = lower_bound_over_sequences(sc, {}, {}, 2000.0);
+  ASSERT_TRUE(b.lower_bound.has_value()) << b.note;
+  EXPECT_EQ(b.stations, 7u);
+  EXPECT_LE(*b.lower_bound, 2000.0);
+  EXPECT_GE(*b.lower_bound, 2000.0 * (1.0 - 1e-12));
+  // A mission along the whole line reaches every station: still too many, and the note says so.
+  const core::Scenario far = core::make_scenario(sites, 500.0, {0, 0}, {39600, 0});
+  const SequencesBound none = lower_bound_over_sequences(far, {}, {}, 39600.0);
+  EXPECT_FALSE(none.lower_bound.has_value());
+  EXPECT_NE(none.note.find("within reach of a path as short as the upper bound (100)"), std::string::npos) << none.note;
+}
+
+// Seeded networks of 60 stations, over the 32-station limit: with an upper bound a little above
+// the exact optimum (the visibility method's length plus 1e-6 relative, above its slack), the
+// bound over the reachable stations still never exceeds the optimum and closes on it.
+TEST(BoundOverSequences, NarrowedSearchBoundsTheUnionOptimumOnRandomInstances) {
+  int bounded = 0;
+  int bent = 0;
+  for (std::uint64_t i = 0; i < 30; ++i) {
+    core::LayoutOptions o;
+    o.stations = 60;
+    o.width = 4000.0;
+    o.height = 4000.0;
+    core::Scenario sc = core::generate_instance(o, core::instance_seed(20261221, i));
+    // A short mission in the middle, so that few stations are within reach.
+    sc.start = {1200.0, 2000.0};
+    sc.goal = {2800.0, 2000.0};
+    core::visibility::VisibilityPlanner exact;
+    const core::PlanResult opt = exact.plan(sc);
+    if (!opt.feasible()) continue;
+    const SequencesBound b = lower_bound_over_sequences(sc, {}, {opt.sequence}, opt.length * (1.0 + 1e-6));
+    if (!b.lower_bound) continue;  // over the budget
+    ++bounded;
+    bent += opt.length > 1600.0 * (1.0 + 1e-9) ? 1 : 0;
+    EXPECT_LT(b.stations, sc.stations.size()) << "instance " << i;
+    EXPECT_LE(*b.lower_bound, opt.length * (1.0 + 1e-12)) << "instance " << i;
+    EXPECT_GE(*b.lower_bound, opt.length * (1.0 - 1e-9)) << "instance " << i;
+  }
+  ::testing::Test::RecordProperty("bounded", bounded);
+  ::testing::Test::RecordProperty("bent", bent);
+  EXPECT_GE(bounded, 10);
+  EXPECT_GE(bent, 3);  // not only straight segments
+}
+
 }  // namespace
 }  // namespace cellfly::verify

@@ -317,7 +317,10 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
     core::Scenario between = sc;
     between.start = w.front();
     between.goal = w.back();
-    const SequencesBound bound = lower_bound_over_sequences(between, {}, {opt.sequence});
+    // The upper bound narrows the search to the stations a path that short can reach; it is a
+    // proved bound on the optimum only when the path is exactly inside the coverage.
+    const std::optional<double> reach = best.feasible ? std::optional<double>(best.upper_bound) : std::nullopt;
+    const SequencesBound bound = lower_bound_over_sequences(between, {}, {opt.sequence}, reach);
     best.lower_bound = bound.lower_bound;
     best.lower_bound_note = bound.note;
     best.proved = best.feasible && bound.lower_bound &&

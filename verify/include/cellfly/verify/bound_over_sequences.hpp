@@ -19,6 +19,7 @@ struct SequencesBoundBudget {
 struct SequencesBound {
   std::optional<double> lower_bound;  ///< proved: no path in the coverage from start to goal is shorter
   std::size_t sequences = 0;          ///< complete sequences bounded one by one
+  std::size_t stations = 0;           ///< stations searched (those within reach of the upper bound)
   std::string note;                   ///< why there is no bound, when there is none
 };
 
@@ -29,7 +30,18 @@ struct SequencesBound {
 /// minimum over those and over the prefixes the search dropped (docs/verification.md).
 /// `incumbents`: sequences to evaluate first (e.g. the association of a known shortest path),
 /// which only make the search prune sooner.
+/// `upper_bound`: a proved upper bound on the optimum (the length, rounded up, of a path that
+/// is exactly inside the coverage). Every path at most that long lies in the ellipse
+/// |x - start| + |x - goal| <= upper_bound, so the stations whose disks miss it (decided with
+/// directed rounding, conservatively) are dropped before the search and max_stations applies
+/// to the rest: the optimum of the stations kept is the optimum of all.
 SequencesBound lower_bound_over_sequences(const core::Scenario& scenario, const SequencesBoundBudget& budget = {},
-                                          const std::vector<std::vector<int>>& incumbents = {});
+                                          const std::vector<std::vector<int>>& incumbents = {},
+                                          std::optional<double> upper_bound = std::nullopt);
+
+/// The stations of `scenario` whose disks may meet the ellipse |x - start| + |x - goal| <= reach:
+/// every station not listed is certainly outside it (its disk's least |x - start| + |x - goal|,
+/// bounded below with directed rounding, exceeds reach). In station order.
+std::vector<int> stations_within_reach(const core::Scenario& scenario, double reach);
 
 }  // namespace cellfly::verify
