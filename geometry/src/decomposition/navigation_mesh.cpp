@@ -118,13 +118,13 @@ std::pair<Vec2, Vec2> NavigationMesh::bounds(int cell) const {
   return {c.pts[2] - r, c.pts[2] + r};
 }
 
-NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
-  NavigationMesh mesh;
-  const std::size_t portal_count = dec.portals.size();
+namespace {
 
-  // Corners: every portal end that is one; a touching point is one corner.
-  std::vector<int> end_vertex(2 * portal_count, -1);
-  for (std::size_t k = 0; k < portal_count; ++k) {
+// Stage 1. Corners: every portal end that is one; a touching point is one corner. Returns the
+// mesh vertex of each portal end (2 k + 0 for end0, 2 k + 1 for end1), -1 where it is none.
+std::vector<int> add_corner_vertices(const CoverageDecomposition& dec, NavigationMesh& mesh) {
+  std::vector<int> end_vertex(2 * dec.portals.size(), -1);
+  for (std::size_t k = 0; k < dec.portals.size(); ++k) {
     const Portal& p = dec.portals[k];
     if (p.corner0) {
       end_vertex[2 * k] = static_cast<int>(mesh.vertices.size());
@@ -139,18 +139,25 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
       }
     }
   }
+  return end_vertex;
+}
+
+struct BoundaryArcs {
+  std::vector<Arc> arcs;
+  std::vector<int> disk_stations;  // isolated disks: the whole circle with no portal
+};
+
+// Stage 2. Arcs between consecutive portals of each cell that meet at corners; whole disks.
+BoundaryArcs boundary_arcs(const CoverageDecomposition& dec, const std::vector<int>& end_vertex) {
   auto first_vertex = [&](int k, int cell) { return end_vertex[2 * static_cast<std::size_t>(k) + (dec.first_end_is_end0(k, cell) ? 0 : 1)]; };
   auto last_vertex = [&](int k, int cell) { return end_vertex[2 * static_cast<std::size_t>(k) + (dec.first_end_is_end0(k, cell) ? 1 : 0)]; };
-
-  // Arcs between consecutive portals of each cell that meet at corners; whole disks.
-  std::vector<Arc> arcs;
-  std::vector<int> disk_stations;
+  BoundaryArcs out;
   for (std::size_t c = 0; c < dec.station_count(); ++c) {
     if (!dec.has_cell[c]) continue;
     const int cell = static_cast<int>(c);
     const auto row = dec.portals_of(cell);
     if (row.empty()) {
-      if (dec.isolated[c]) disk_stations.push_back(cell);
+      if (dec.isolated[c]) out.disk_stations.push_back(cell);
       continue;
     }
     for (std::size_t k = 0; k < row.size(); ++k) {
@@ -160,119 +167,125 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
       if (from < 0) continue;  // the portals meet at a power vertex inside the coverage
       const int to = first_vertex(q, cell);
       if (to < 0) throw std::logic_error("navigation mesh: an arc of station " + std::to_string(c) + " ends inside the coverage");
-      arcs.push_back({cell, from, to, q});
+      out.arcs.push_back({cell, from, to, q});
     }
   }
+  return out;
+}
 
-  // The constrained triangulation, vertices inserted in spatial order (a point met twice is
-  // one vertex, named by the corner inserted first).
+struct CornerTriangulation {
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> handle;  // of each mesh vertex
+  std::vector<int> alias;                  // each mesh vertex's name in the triangulation
+  std::vector<long long> doubled;          // chords that two arcs share, sorted
+};
+
+// Stage 3. The constrained triangulation, vertices inserted in spatial order (a point met twice
+// is one vertex, named by the corner inserted first), the arcs' chords as constraints, and the
+// faces' nesting levels. Renames the arcs' ends to the vertices' names.
+void triangulate_corners(const std::vector<Vec2>& vertices, std::vector<Arc>& arcs, CornerTriangulation& t) {
   std::vector<std::pair<Point, int>> points;
-  points.reserve(mesh.vertices.size());
-  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    points.emplace_back(Point(mesh.vertices[v].x(), mesh.vertices[v].y()), static_cast<int>(v));
+  points.reserve(vertices.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    points.emplace_back(Point(vertices[v].x(), vertices[v].y()), static_cast<int>(v));
   }
   CGAL::spatial_sort(points.begin(), points.end(),
                      CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>());
-  Cdt cdt;
-  std::vector<Cdt::Vertex_handle> handle(mesh.vertices.size());
-  std::vector<int> alias(mesh.vertices.size());
+  t.handle.resize(vertices.size());
+  t.alias.resize(vertices.size());
   Cdt::Face_handle hint;
   for (const auto& [pt, id] : points) {
-    const std::size_t before = cdt.number_of_vertices();
-    const Cdt::Vertex_handle vh = cdt.insert(pt, hint);
-    if (cdt.number_of_vertices() > before) vh->info() = id;  // a new vertex
-    handle[static_cast<std::size_t>(id)] = vh;
-    alias[static_cast<std::size_t>(id)] = vh->info();
+    const std::size_t before = t.cdt.number_of_vertices();
+    const Cdt::Vertex_handle vh = t.cdt.insert(pt, hint);
+    if (t.cdt.number_of_vertices() > before) vh->info() = id;  // a new vertex
+    t.handle[static_cast<std::size_t>(id)] = vh;
+    t.alias[static_cast<std::size_t>(id)] = vh->info();
     hint = vh->face();
   }
   for (Arc& a : arcs) {
-    a.from = alias[static_cast<std::size_t>(a.from)];
-    a.to = alias[static_cast<std::size_t>(a.to)];
+    a.from = t.alias[static_cast<std::size_t>(a.from)];
+    a.to = t.alias[static_cast<std::size_t>(a.to)];
   }
-  // Chords that two arcs share (sorted keys).
   std::vector<long long> chords;
   chords.reserve(arcs.size());
   for (const Arc& a : arcs) {
     if (a.from != a.to) chords.push_back(chord_key(std::min(a.from, a.to), std::max(a.from, a.to)));
   }
   std::sort(chords.begin(), chords.end());
-  std::vector<long long> doubled;
   for (std::size_t k = 1; k < chords.size(); ++k) {
-    if (chords[k] == chords[k - 1] && (doubled.empty() || doubled.back() != chords[k])) doubled.push_back(chords[k]);
+    if (chords[k] == chords[k - 1] && (t.doubled.empty() || t.doubled.back() != chords[k])) t.doubled.push_back(chords[k]);
   }
   try {
     for (const Arc& a : arcs) {
-      if (a.from != a.to) cdt.insert_constraint(handle[static_cast<std::size_t>(a.from)], handle[static_cast<std::size_t>(a.to)]);
+      if (a.from != a.to) t.cdt.insert_constraint(t.handle[static_cast<std::size_t>(a.from)], t.handle[static_cast<std::size_t>(a.to)]);
     }
   } catch (const Cdt::Intersection_of_constraints_exception&) {
     throw std::logic_error("navigation mesh: two chords of the coverage boundary cross");
   }
-  if (cdt.dimension() == 2) mark_levels(cdt, doubled);
+  if (t.cdt.dimension() == 2) mark_levels(t.cdt, t.doubled);
+}
 
-  // Triangles of the domain (odd nesting level), then their shared edges.
+void add_portal(NavigationMesh& mesh, int a, int b, int va, int vb) {
+  Portal p;
+  p.cell_a = a;
+  p.cell_b = b;
+  p.vertex0 = va;
+  p.vertex1 = vb;
+  p.end0 = mesh.vertices[static_cast<std::size_t>(va)];
+  p.end1 = mesh.vertices[static_cast<std::size_t>(vb)];
+  p.corner0 = p.corner1 = true;
+  mesh.portals.push_back(p);
+}
+
+// Stage 4. Triangles of the domain (odd nesting level) as cells, then their shared edges as
+// portals. Returns, sorted, each constrained chord with the domain triangle along it.
+std::vector<std::pair<long long, int>> add_domain_triangles(Cdt& cdt, std::size_t arc_count, NavigationMesh& mesh) {
+  std::vector<std::pair<long long, int>> chord_side;
+  if (cdt.dimension() != 2) return chord_side;
   auto vertex_id = [&](Cdt::Face_handle f, int i) { return f->vertex(i)->info(); };
-  std::vector<std::pair<long long, int>> chord_side;  // chord -> the domain triangle along it
-  chord_side.reserve(arcs.size());
-  reserve_in_huge_pages(mesh.cells, 2 * cdt.number_of_faces() / 2 + arcs.size() + disk_stations.size() + 1);
-  reserve_in_huge_pages(mesh.portals, 3 * cdt.number_of_faces() / 2 + arcs.size() + 1);
-  if (cdt.dimension() == 2) {
-    for (Cdt::Face_handle f : cdt.finite_face_handles()) {
-      if (f->info().level % 2 != 1) continue;
-      f->info().cell = static_cast<int>(mesh.cells.size());
-      NavigationMesh::Cell cell;
-      cell.kind = NavigationMesh::Kind::Triangle;
-      for (int k = 0; k < 3; ++k) {
-        const Point& pt = f->vertex(k)->point();
-        cell.pts[static_cast<std::size_t>(k)] = Vec2(pt.x(), pt.y());
-      }
-      mesh.cells.push_back(cell);
+  chord_side.reserve(arc_count);
+  for (Cdt::Face_handle f : cdt.finite_face_handles()) {
+    if (f->info().level % 2 != 1) continue;
+    f->info().cell = static_cast<int>(mesh.cells.size());
+    NavigationMesh::Cell cell;
+    cell.kind = NavigationMesh::Kind::Triangle;
+    for (int k = 0; k < 3; ++k) {
+      const Point& pt = f->vertex(k)->point();
+      cell.pts[static_cast<std::size_t>(k)] = Vec2(pt.x(), pt.y());
     }
-    for (Cdt::Face_handle f : cdt.finite_face_handles()) {
-      if (f->info().cell < 0) continue;
-      for (int i = 0; i < 3; ++i) {
-        const Cdt::Face_handle g = f->neighbor(i);
-        if (cdt.is_constrained(Cdt::Edge(f, i))) {
-          const int u = vertex_id(f, Cdt::ccw(i));
-          const int w = vertex_id(f, Cdt::cw(i));
-          chord_side.emplace_back(chord_key(std::min(u, w), std::max(u, w)), f->info().cell);
-          continue;
-        }
-        if (g->info().cell < f->info().cell) continue;
-        if (g->info().cell < 0) throw std::logic_error("navigation mesh: the domain leaks across an unconstrained edge");
-        Portal p;
-        p.cell_a = f->info().cell;
-        p.cell_b = g->info().cell;
-        p.vertex0 = vertex_id(f, Cdt::ccw(i));
-        p.vertex1 = vertex_id(f, Cdt::cw(i));
-        p.end0 = mesh.vertices[static_cast<std::size_t>(p.vertex0)];
-        p.end1 = mesh.vertices[static_cast<std::size_t>(p.vertex1)];
-        p.corner0 = p.corner1 = true;
-        mesh.portals.push_back(p);
+    mesh.cells.push_back(cell);
+  }
+  for (Cdt::Face_handle f : cdt.finite_face_handles()) {
+    if (f->info().cell < 0) continue;
+    for (int i = 0; i < 3; ++i) {
+      const Cdt::Face_handle g = f->neighbor(i);
+      if (cdt.is_constrained(Cdt::Edge(f, i))) {
+        const int u = vertex_id(f, Cdt::ccw(i));
+        const int w = vertex_id(f, Cdt::cw(i));
+        chord_side.emplace_back(chord_key(std::min(u, w), std::max(u, w)), f->info().cell);
+        continue;
       }
+      if (g->info().cell < f->info().cell) continue;
+      if (g->info().cell < 0) throw std::logic_error("navigation mesh: the domain leaks across an unconstrained edge");
+      add_portal(mesh, f->info().cell, g->info().cell, vertex_id(f, Cdt::ccw(i)), vertex_id(f, Cdt::cw(i)));
     }
   }
-
   std::sort(chord_side.begin(), chord_side.end());
+  return chord_side;
+}
+
+// Stage 5. Caps (and whole disks), joined through their chord to the triangle on its other
+// side, or to the cap across a doubled chord. Returns, for each (portal, side), the cell that
+// reaches the portal's first end from that side.
+std::vector<int> add_caps(const CoverageDecomposition& dec, const std::vector<Arc>& arcs,
+                          const std::vector<long long>& doubled, const std::vector<std::pair<long long, int>>& chord_side,
+                          NavigationMesh& mesh) {
   auto triangle_along = [&](long long key) {
     const auto it = std::lower_bound(chord_side.begin(), chord_side.end(), std::make_pair(key, -1));
     return it != chord_side.end() && it->first == key ? it->second : -1;
   };
-
-  // Caps (and whole disks), joined through their chord to the triangle on its other side, or
-  // to the cap across a doubled chord.
-  std::vector<int> cap_into(2 * portal_count, -1);  // (portal, side) -> cell reaching its first end
-  std::unordered_map<long long, int> open_double;    // doubled chord -> first cap seen
-  auto add_portal = [&](int a, int b, int va, int vb) {
-    Portal p;
-    p.cell_a = a;
-    p.cell_b = b;
-    p.vertex0 = va;
-    p.vertex1 = vb;
-    p.end0 = mesh.vertices[static_cast<std::size_t>(va)];
-    p.end1 = mesh.vertices[static_cast<std::size_t>(vb)];
-    p.corner0 = p.corner1 = true;
-    mesh.portals.push_back(p);
-  };
+  std::vector<int> cap_into(2 * dec.portals.size(), -1);
+  std::unordered_map<long long, int> open_double;  // doubled chord -> first cap seen
   for (const Arc& a : arcs) {
     const Disk& d = dec.disks[static_cast<std::size_t>(a.station)];
     NavigationMesh::Cell cell;
@@ -294,15 +307,19 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
     const long long key = chord_key(std::min(a.from, a.to), std::max(a.from, a.to));
     if (is_doubled(doubled, key)) {
       const auto [it, first] = open_double.try_emplace(key, index);
-      if (!first) add_portal(it->second, index, a.from, a.to);
+      if (!first) add_portal(mesh, it->second, index, a.from, a.to);
       continue;
     }
     const int triangle = triangle_along(key);
     if (triangle < 0) {
       throw std::logic_error("navigation mesh: a chord of the coverage boundary borders no triangle of the domain");
     }
-    add_portal(index, triangle, a.from, a.to);
+    add_portal(mesh, index, triangle, a.from, a.to);
   }
+  return cap_into;
+}
+
+void add_whole_disks(const CoverageDecomposition& dec, const std::vector<int>& disk_stations, NavigationMesh& mesh) {
   for (int s : disk_stations) {
     const Disk& d = dec.disks[static_cast<std::size_t>(s)];
     NavigationMesh::Cell cell;
@@ -312,16 +329,37 @@ NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
     cell.pts[2] = d.center;
     mesh.cells.push_back(cell);
   }
-  // Touching points of tangent disks join the cells that reach them from either side.
-  for (std::size_t k = 0; k < portal_count; ++k) {
+}
+
+// Stage 6. Touching points of tangent disks join the cells that reach them from either side.
+void join_touching_points(const CoverageDecomposition& dec, const std::vector<int>& end_vertex,
+                          const std::vector<int>& alias, const std::vector<int>& cap_into, NavigationMesh& mesh) {
+  for (std::size_t k = 0; k < dec.portals.size(); ++k) {
     const Portal& p = dec.portals[k];
     if (!(p.corner0 && p.corner1 && p.end0 == p.end1)) continue;
     const int a = cap_into[2 * k];
     const int b = cap_into[2 * k + 1];
     if (a < 0 || b < 0) throw std::logic_error("navigation mesh: a touching point with no cell on one side");
     const int v = alias[static_cast<std::size_t>(end_vertex[2 * k])];
-    add_portal(a, b, v, v);
+    add_portal(mesh, a, b, v, v);
   }
+}
+
+}  // namespace
+
+NavigationMesh build_navigation_mesh(const CoverageDecomposition& dec) {
+  NavigationMesh mesh;
+  const std::vector<int> end_vertex = add_corner_vertices(dec, mesh);
+  BoundaryArcs boundary = boundary_arcs(dec, end_vertex);
+  CornerTriangulation t;
+  triangulate_corners(mesh.vertices, boundary.arcs, t);
+  const std::size_t faces = t.cdt.number_of_faces();
+  reserve_in_huge_pages(mesh.cells, 2 * faces / 2 + boundary.arcs.size() + boundary.disk_stations.size() + 1);
+  reserve_in_huge_pages(mesh.portals, 3 * faces / 2 + boundary.arcs.size() + 1);
+  const std::vector<std::pair<long long, int>> chord_side = add_domain_triangles(t.cdt, boundary.arcs.size(), mesh);
+  const std::vector<int> cap_into = add_caps(dec, boundary.arcs, t.doubled, chord_side, mesh);
+  add_whole_disks(dec, boundary.disk_stations, mesh);
+  join_touching_points(dec, end_vertex, t.alias, cap_into, mesh);
   mesh.index_portals(mesh.cells.size());
   return mesh;
 }
