@@ -23,6 +23,9 @@ cellfly_test_suite(geometry cellfly::geometry)
 cellfly_test_suite(core cellfly::core)
 # The core tests also check a few of the library's internal pieces (core/src/global/*.hpp).
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+# The geodetic tests check against PROJ's own geodesics (geodesic.h).
+find_package(PROJ CONFIG REQUIRED)
+target_link_libraries(test_core PRIVATE PROJ::proj)
 cellfly_test_suite(verify cellfly::verify)
 if(CELLFLY_BUILD_CLI)
   cellfly_test_suite(cli cellfly::core)

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cellfly/core/geodetic/lonlat_scenario.hpp"
 #include "cellfly/core/link_budget.hpp"
 #include "cellfly/core/scenario_limits.hpp"
 
@@ -186,6 +187,18 @@ Station read_station(const json& s, std::size_t i, const json* radii, std::optio
   return st;
 }
 
+// "planar" (metres, the default) or "lonlat" ([longitude, latitude] in degrees).
+std::string read_coordinates(const json& doc, const Reader& r) {
+  if (!doc.contains("coordinates")) return "planar";
+  const json& c = doc["coordinates"];
+  if (!c.is_string()) r.fail("coordinates must be \"planar\" or \"lonlat\", got " + type_name(c));
+  const std::string kind = c.get<std::string>();
+  if (kind != "planar" && kind != "lonlat") {
+    r.fail("coordinates must be \"planar\" or \"lonlat\", got " + quote_for_message(kind));
+  }
+  return kind;
+}
+
 // Doubles near |x| are ulp(|x|) apart; once that step is more than half the membership slack
 // of the smallest disk, answers written back in these coordinates cannot be checked against
 // that disk (docs/numerics.md).
@@ -301,6 +314,7 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
   if (!doc.is_object()) r.fail("the top level must be a JSON object, got " + type_name(doc));
 
   Scenario sc;
+  const bool lonlat = read_coordinates(doc, r) == "lonlat";
   if (doc.contains("name")) {
     if (!doc["name"].is_string()) r.fail("name must be a string, got " + type_name(doc["name"]));
     sc.name = doc["name"].get<std::string>();
@@ -342,6 +356,7 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
   sc.start = r.point(doc["start"], "start");
   sc.goal = r.point(doc["goal"], "goal");
   if (doc.contains("queries")) sc.queries = read_queries(doc["queries"], "queries", r);
+  if (lonlat) project_lonlat_scenario(sc, source);
   read_uav(doc, r, sc.uav);
   check_precision(sc, r);
   return sc;
@@ -371,17 +386,23 @@ std::vector<Query> load_queries(const std::filesystem::path& path) {
 std::string scenario_to_json(const Scenario& sc) {
   json doc;
   doc["name"] = sc.name;
+  // A lon/lat scenario is written back in lon/lat.
+  auto given = [&](const Vec2& p) { return sc.projection ? sc.projection->to_lonlat(p) : p; };
+  if (sc.projection) doc["coordinates"] = "lonlat";
   json stations = json::array();
   for (const Station& s : sc.stations) {
-    stations.push_back({{"id", s.id}, {"x", s.position.x()}, {"y", s.position.y()}, {"radius", s.radius}});
+    const Vec2 p = given(s.position);
+    stations.push_back({{"id", s.id}, {"x", p.x()}, {"y", p.y()}, {"radius", s.radius}});
   }
   doc["stations"] = stations;
-  doc["start"] = {sc.start.x(), sc.start.y()};
-  doc["goal"] = {sc.goal.x(), sc.goal.y()};
+  doc["start"] = {given(sc.start).x(), given(sc.start).y()};
+  doc["goal"] = {given(sc.goal).x(), given(sc.goal).y()};
   if (!sc.queries.empty()) {
     json queries = json::array();
     for (const Query& q : sc.queries) {
-      queries.push_back({{"start", {q.start.x(), q.start.y()}}, {"goal", {q.goal.x(), q.goal.y()}}});
+      const Vec2 s = given(q.start);
+      const Vec2 g = given(q.goal);
+      queries.push_back({{"start", {s.x(), s.y()}}, {"goal", {g.x(), g.y()}}});
     }
     doc["queries"] = queries;
   }

@@ -1,8 +1,37 @@
 #include "cellfly/core/io/plan_json.hpp"
 
+#include "cellfly/core/geodetic/geodesic.hpp"
+
 namespace cellfly::core {
 
 nlohmann::json to_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
+
+nlohmann::json projection_to_json(const GeodeticProjection& projection) {
+  return {{"definition", projection.definition()}, {"centre", to_json(projection.centre())}};
+}
+
+namespace {
+
+// A lon/lat scenario's plan also in lon/lat: waypoints_lonlat, handovers[].lonlat, and the
+// path's length on the WGS84 ellipsoid.
+void add_lonlat(nlohmann::json& out, const PlanResult& r, const GeodeticProjection& projection) {
+  using nlohmann::json;
+  out["coordinates"] = "lonlat";
+  out["projection"] = projection_to_json(projection);
+  std::vector<Vec2> lonlat;
+  json waypoints = json::array();
+  for (const Vec2& p : r.waypoints) {
+    lonlat.push_back(projection.to_lonlat(p));
+    waypoints.push_back(to_json(lonlat.back()));
+  }
+  out["waypoints_lonlat"] = waypoints;
+  for (std::size_t i = 0; i < r.handovers.size(); ++i) {
+    out["handovers"][i]["lonlat"] = to_json(projection.to_lonlat(r.handovers[i].point));
+  }
+  out["geodesic_length"] = r.feasible() ? json(geodesic_length(lonlat)) : json(nullptr);
+}
+
+}  // namespace
 
 nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
   using nlohmann::json;
@@ -32,6 +61,7 @@ nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
                          {"kind", std::string(to_string(h.kind))}});
   }
   out["handovers"] = handovers;
+  if (scenario.projection) add_lonlat(out, r, *scenario.projection);
   out["iterations"] = r.stats.iterations;
   out["total_iterations"] = r.stats.total_iterations;
   out["converged"] = r.stats.converged;

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cellfly/core/energy_params.hpp"
+#include "cellfly/core/geodetic/geodetic_projection.hpp"
 #include "cellfly/geometry/disk.hpp"
 
 namespace cellfly::core {
@@ -42,6 +44,9 @@ struct Scenario {
   /// Further start -> goal pairs on the same network (the file's optional "queries"), for
   /// Planner::plan_queries; plan() answers start -> goal only.
   std::vector<Query> queries;
+  /// Set for a lon/lat scenario ("coordinates": "lonlat"): every point above is in its metres,
+  /// and outputs map them back to [lon, lat].
+  std::optional<GeodeticProjection> projection;
 
   [[nodiscard]] std::vector<Disk> disks() const;
   [[nodiscard]] Disk disk(std::size_t i) const { return stations[i].disk(); }
