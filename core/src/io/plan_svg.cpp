@@ -12,6 +12,8 @@ namespace {
 
 constexpr std::array<const char*, 6> kPalette{"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 constexpr const char* kFont = "font-family=\"sans-serif\" ";
+// Beyond this many handovers over all trajectories their labels would cover the map.
+constexpr std::size_t kMaxHandoverLabels = 200;
 
 std::string default_label(const PlanResult& r) {
   std::ostringstream os;
@@ -22,6 +24,11 @@ std::string default_label(const PlanResult& r) {
     os << ": infeasible (" << to_string(r.status) << ")";
   }
   return os.str();
+}
+
+// "g1→g2": the stations left and joined.
+std::string handover_label(const Scenario& sc, const Handover& h) {
+  return sc.stations[static_cast<std::size_t>(h.from)].id + "\u2192" + sc.stations[static_cast<std::size_t>(h.to)].id;
 }
 
 }  // namespace
@@ -37,6 +44,9 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
   const Vec2 pad = 0.04 * (hi - lo) + Vec2(1.0, 1.0);
   SvgDocument svg(lo - pad, hi + pad, 900.0, 50.0);
   const bool many = sc.stations.size() > 300;
+  std::size_t handovers = 0;
+  for (const PlanDrawing& d : plans) handovers += d.plan->handovers.size();
+  const bool label_handovers = handovers <= kMaxHandoverLabels;
 
   for (const Station& s : sc.stations) {
     svg.circle(s.position, s.radius, "fill=\"#4a90d9\" fill-opacity=\"0.10\" stroke=\"#4a90d9\" stroke-opacity=\"0.6\" stroke-width=\"1\"");
@@ -59,6 +69,9 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
         svg.dot(h.point, 4.5,
                 turning ? "fill=\"" + colour + "\" stroke=\"#222\" stroke-width=\"1\""
                         : "fill=\"white\" stroke=\"" + colour + "\" stroke-width=\"2\"");
+        if (label_handovers && h.from >= 0 && h.to >= 0) {
+          svg.text(h.point, handover_label(sc, h), std::string(kFont) + "font-size=\"10\" fill=\"" + colour + "\"", {6, 14});
+        }
       }
     }
   }
