@@ -7,12 +7,17 @@
 #include <memory>
 #include <sstream>
 
+#include "cellfly/core/infeasibility_diagnosis.hpp"
+#include "cellfly/core/io/diagnosis_output.hpp"
 #include "cellfly/core/io/plan_json.hpp"
 #include "cellfly/core/io/plan_svg.hpp"
 #include "cellfly/core/scenario_json.hpp"
 #include "cellfly/verify/check_trajectory.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "geodetic_summary.hpp"
+#include "geojson_output.hpp"
+#include "mission_override.hpp"
 #include "trajectory_file.hpp"
 
 namespace cellfly::cli {
@@ -24,6 +29,8 @@ struct CheckArgs {
   std::string trajectory;
   std::string json;
   std::string svg;
+  MissionOverride mission;
+  GeoJsonOutput geojson;
 };
 
 nlohmann::json point(const core::Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
@@ -145,37 +152,62 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
   return os.str();
 }
 
+// The status of the optimum's search (check_trajectory's optimum_status) as a PlanStatus.
+core::PlanStatus optimum_plan_status(const std::string& status) {
+  for (const core::PlanStatus s : {core::PlanStatus::StartUncovered, core::PlanStatus::GoalUncovered,
+                                   core::PlanStatus::Disconnected}) {
+    if (status == core::to_string(s)) return s;
+  }
+  return core::PlanStatus::Planned;
+}
+
 void run_check(const CheckArgs& a) {
-  const core::Scenario sc = core::load_scenario(a.scenario);
-  const TrajectoryFile file = load_trajectory(a.trajectory, sc);
+  a.geojson.check_stdout(a.json);
+  core::Scenario sc = core::load_scenario(a.scenario);
+  a.mission.apply(sc);
+  TrajectoryFile file = load_trajectory(a.trajectory, sc);
+  file.trajectory.waypoints = waypoints_in_metres(sc, file.trajectory.waypoints, a.trajectory);
   for (const std::string& w : file.warnings) std::cerr << "cellfly: warning: " << w << '\n';
   const verify::PreparedNetwork network(sc);
   const verify::TrajectoryCheck c = verify::check_trajectory(network, sc, file.trajectory);
   for (const std::string& w : c.warnings) std::cerr << "cellfly: warning: " << a.trajectory << ": " << w << '\n';
-  std::ostream& human = a.json == "-" ? std::cerr : std::cout;
+  std::ostream& human = a.json == "-" || a.geojson.on_stdout() ? std::cerr : std::cout;
   human << summary(c, sc, file.trajectory.waypoints.size());
+  human << geodetic_summary(sc, file.trajectory.waypoints);
+  nlohmann::json doc = to_json(c, sc, a.trajectory);
+  if (const core::PlanStatus status = optimum_plan_status(c.optimum_status); status != core::PlanStatus::Planned) {
+    const std::vector<core::Vec2>& w = file.trajectory.waypoints;
+    const core::InfeasibilityDiagnosis d = core::diagnose_infeasible(sc, w.front(), w.back(), status);
+    human << core::diagnosis_text(d, sc);
+    doc["diagnosis"] = core::diagnosis_to_json(d, sc);
+  }
+  core::PlanResult path;
+  path.method = "trajectory";
+  path.length = c.length;
+  path.time = c.duration_s ? *c.duration_s : c.length / sc.uav.speed;
+  path.waypoints = file.trajectory.waypoints;
+  for (const verify::HandoverPoint& h : c.handovers) path.handovers.push_back({h.point, h.from, h.to, core::HandoverKind::NonTurning});
+  core::PlanResult optimum;
+  if (c.optimum) {
+    optimum.method = "global";
+    optimum.length = c.optimum->length;
+    optimum.time = c.optimum->length / sc.uav.speed;
+    optimum.waypoints = c.optimum->waypoints;
+  }
+  std::vector<const core::PlanResult*> paths{&path};
+  if (c.optimum) paths.push_back(&optimum);
+  a.geojson.write(sc, paths);
   if (!a.svg.empty()) {
-    core::PlanResult path;
-    path.method = "trajectory";
-    path.length = c.length;
-    path.waypoints = file.trajectory.waypoints;
-    for (const verify::HandoverPoint& h : c.handovers) path.handovers.push_back({h.point, h.from, h.to, core::HandoverKind::NonTurning});
     std::ostringstream label;
     label << std::fixed << std::setprecision(1) << "trajectory: " << c.length << " m";
     if (!c.feasible) label << ", " << c.uncovered_length << " m uncovered (magenta)";
     std::vector<core::PlanDrawing> drawings{{&path, label.str(), "#d62728"}};
-    core::PlanResult optimum;
-    if (c.optimum) {
-      optimum.method = "global";
-      optimum.length = c.optimum->length;
-      optimum.waypoints = c.optimum->waypoints;
-      drawings.push_back({&optimum, "", "#1f77b4"});
-    }
+    if (c.optimum) drawings.push_back({&optimum, "", "#1f77b4"});
     std::vector<std::vector<core::Vec2>> highlights;
     for (const verify::UncoveredStretch& s : c.uncovered) highlights.push_back(s.points);
     write_text(a.svg, core::plan_svg(sc, drawings, sc.name, highlights));
   }
-  if (!a.json.empty()) write_json(a.json, to_json(c, sc, a.trajectory));
+  if (!a.json.empty()) write_json(a.json, doc);
 }
 
 }  // namespace
@@ -192,6 +224,8 @@ void add_check_command(CLI::App& app) {
       ->required();
   cmd->add_option("--json", args->json, "write the check as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario, the trajectory (uncovered stretches highlighted) and the optimum");
+  args->geojson.add_to(*cmd);
+  args->mission.add_to(*cmd);
   cmd->callback([args] { run_check(*args); });
 }
 

@@ -1,11 +1,16 @@
 #include <iostream>
 #include <memory>
 
+#include "cellfly/core/infeasibility_diagnosis.hpp"
+#include "cellfly/core/io/diagnosis_output.hpp"
 #include "cellfly/core/io/plan_svg.hpp"
 #include "cellfly/core/scenario_json.hpp"
 #include "cellfly/verify/report_json.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "geodetic_summary.hpp"
+#include "geojson_output.hpp"
+#include "mission_override.hpp"
 
 namespace cellfly::cli {
 
@@ -16,11 +21,15 @@ struct VerifyArgs {
   std::string json;
   std::string svg;
   std::size_t sequences = 0;
+  MissionOverride mission;
+  GeoJsonOutput geojson;
   PlanOptionSet plan;
 };
 
 void run_verify(const VerifyArgs& a) {
-  const core::Scenario sc = core::load_scenario(a.scenario);
+  a.geojson.check_stdout(a.json);
+  core::Scenario sc = core::load_scenario(a.scenario);
+  a.mission.apply(sc);
   const core::MethodOptions o = a.plan.resolved();
   const core::paper::SequenceSearchOptions search = core::paper_search_options(o);
   verify::VerifyOptions options;
@@ -38,10 +47,19 @@ void run_verify(const VerifyArgs& a) {
     }
     report = verify::verify_plan(sc, plan, options);
   }
-  std::ostream& human = a.json == "-" ? std::cerr : std::cout;
+  std::ostream& human = a.json == "-" || a.geojson.on_stdout() ? std::cerr : std::cout;
   human << verify::report_table(report, sc, options);
+  nlohmann::json doc = verify::report_to_json(report, sc, options);
+  if (report.plan.feasible()) {
+    human << geodetic_summary(sc, report.plan.waypoints);
+  } else {
+    const core::InfeasibilityDiagnosis d = core::diagnose_infeasible(sc, sc.start, sc.goal, report.plan.status);
+    human << core::diagnosis_text(d, sc);
+    doc["diagnosis"] = core::diagnosis_to_json(d, sc);
+  }
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&report.plan, "", ""}}, sc.name));
-  if (!a.json.empty()) write_json(a.json, verify::report_to_json(report, sc, options));
+  a.geojson.write(sc, {&report.plan});
+  if (!a.json.empty()) write_json(a.json, doc);
 }
 
 }  // namespace
@@ -56,6 +74,8 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "write the report as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario and the planner's trajectory to FILE");
   cmd->add_option("--sequences", args->sequences, "verify the best K evaluated sequences (default: all)");
+  args->geojson.add_to(*cmd);
+  args->mission.add_to(*cmd);
   args->plan.add_to(*cmd);
   cmd->callback([args] { run_verify(*args); });
 }

@@ -78,8 +78,11 @@ json expect_each_equals_a_single_plan(const std::string& method, const std::stri
   const json list = json::parse(kQueries);
   EXPECT_EQ(doc["queries"].size(), list.size());
   if (doc["queries"].size() != list.size()) return {};
-  // The human summary on stderr: a header and one line per query.
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), static_cast<long>(list.size()) + 1);
+  // The human summary on stderr: a header and one line per query, and under each of the two
+  // infeasible queries (3: disconnected, 4: start uncovered) one indented line of diagnosis.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), static_cast<long>(list.size()) + 1 + 2);
+  EXPECT_NE(r.err.find("\n  least outage to connect start and goal: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\n  start uncovered: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("query 4: "), std::string::npos);
   for (std::size_t i = 0; i < list.size(); ++i) {
     SCOPED_TRACE(i);
@@ -129,7 +132,7 @@ TEST(PlanQueries, QueriesInsideTheScenario) {
   const auto scenario = dir.write("ell.json", std::string(kNetwork) + ", \"queries\": " + kQueries + "}");
   const CommandResult r = run_cellfly("plan '" + scenario.string() + "' --method global");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 6);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 6 + 2);  // and two lines of diagnosis
   EXPECT_NE(r.out.find("queries: 5"), std::string::npos);
   EXPECT_NE(r.out.find("query 0: (-300, 100) -> (1700, 1000)   feasible: yes"), std::string::npos);
   EXPECT_NE(r.out.find("query 3: (0, 0) -> (5000, 5100)   feasible: no (disconnected)"), std::string::npos);
