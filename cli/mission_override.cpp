@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "cellfly/core/geodetic/lonlat_scenario.hpp"
+#include "cellfly/core/scenario_error.hpp"
 #include "cellfly/core/scenario_limits.hpp"
 #include "cli_support.hpp"
 
