@@ -25,6 +25,11 @@ from ._cellfly import (
 )
 from ._campaign import campaign
 
+# Named as the package exports them (tracebacks say cellfly.ScenarioError).
+for _exported in (ScenarioError, LimitError, Scenario, Plan, GlobalNetwork):
+    _exported.__module__ = "cellfly"
+del _exported
+
 __all__ = [
     "CAMPAIGN_COLUMNS",
     "GlobalNetwork",
