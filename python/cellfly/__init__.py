@@ -20,6 +20,7 @@ from ._cellfly import (
     check,
     load_scenario,
     methods,
+    parameters,
     plan,
     verify,
 )
@@ -42,6 +43,7 @@ __all__ = [
     "check",
     "load_scenario",
     "methods",
+    "parameters",
     "plan",
     "verify",
 ]

@@ -11,8 +11,16 @@ import cellfly
 from conftest import BUNDLED, SCENARIOS, run_cli
 
 
+def planar_only(doc):
+    # A lon/lat scenario's arrays are the metres it is planned in (its projection), not the
+    # file's degrees; the geodetic tests cover those.
+    if doc.get("coordinates") == "lonlat":
+        pytest.skip("lon/lat scenario: the arrays are projected metres")
+
+
 def test_load_scenario_reads_the_file(bundled):
     doc = json.loads(bundled.read_text())
+    planar_only(doc)
     sc = cellfly.load_scenario(bundled)
     assert len(sc) == len(doc["stations"])
     assert sc.stations.shape == (len(doc["stations"]), 2)
@@ -29,6 +37,7 @@ def test_load_scenario_reads_the_file(bundled):
 
 
 def test_scenario_from_arrays_equals_the_loaded_one(bundled):
+    planar_only(json.loads(bundled.read_text()))
     loaded = cellfly.load_scenario(bundled)
     built = cellfly.Scenario(loaded.stations, radii=loaded.radii, start=loaded.start, goal=loaded.goal,
                              uav=loaded.uav, name=loaded.name, ids=loaded.ids)
