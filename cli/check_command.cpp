@@ -10,6 +10,7 @@
 #include "cellfly/core/io/plan_json.hpp"
 #include "cellfly/core/io/plan_svg.hpp"
 #include "cellfly/core/scenario_json.hpp"
+#include "cellfly/core/scenario_links.hpp"
 #include "cellfly/verify/check_trajectory.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -24,6 +25,7 @@ struct CheckArgs {
   std::string trajectory;
   std::string json;
   std::string svg;
+  InputOptionSet input;
 };
 
 nlohmann::json point(const core::Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
@@ -49,6 +51,7 @@ nlohmann::json to_json(const verify::TrajectoryCheck& c, const core::Scenario& s
   nlohmann::json doc;
   doc["scenario"] = sc.name;
   doc["trajectory"] = trajectory;
+  doc["radii"] = core::radii_to_json(sc);
   doc["feasible"] = c.feasible;
   doc["length"] = c.length;
   doc["length_bounds"] = {c.length_bounds[0], c.length_bounds[1]};
@@ -106,7 +109,8 @@ nlohmann::json to_json(const verify::TrajectoryCheck& c, const core::Scenario& s
 std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, std::size_t waypoints) {
   std::ostringstream os;
   os << std::setprecision(9);
-  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations)   trajectory: "
+  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
+     << core::radius_text(sc) << ")   trajectory: "
      << waypoints << " waypoints\n";
   os << "feasible (exact): " << (c.feasible ? "yes" : "no") << "   length: " << c.length << " m (proved in ["
      << std::setprecision(17) << c.length_bounds[0] << ", " << c.length_bounds[1] << "])\n" << std::setprecision(9);
@@ -146,9 +150,10 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
 }
 
 void run_check(const CheckArgs& a) {
-  const core::Scenario sc = core::load_scenario(a.scenario);
-  const TrajectoryFile file = load_trajectory(a.trajectory, sc);
-  for (const std::string& w : file.warnings) std::cerr << "cellfly: warning: " << w << '\n';
+  const core::Scenario sc = read_scenario(a.scenario, a.input);
+  core::InputWarnings warnings = a.input.warnings();
+  const TrajectoryFile file = load_trajectory(a.trajectory, sc, warnings);
+  print_warnings(warnings);
   const verify::PreparedNetwork network(sc);
   const verify::TrajectoryCheck c = verify::check_trajectory(network, sc, file.trajectory);
   for (const std::string& w : c.warnings) std::cerr << "cellfly: warning: " << a.trajectory << ": " << w << '\n';
@@ -192,6 +197,7 @@ void add_check_command(CLI::App& app) {
       ->required();
   cmd->add_option("--json", args->json, "write the check as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario, the trajectory (uncovered stretches highlighted) and the optimum");
+  args->input.add_to(*cmd);
   cmd->callback([args] { run_check(*args); });
 }
 

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "cellfly/core/io/atomic_file.hpp"
+#include "cellfly/core/scenario_json.hpp"
+#include "cellfly/core/scenario_links.hpp"
 
 namespace cellfly::cli {
 
@@ -67,11 +69,42 @@ core::MethodOptions PlanOptionSet::resolved() const {
   return o;
 }
 
+void InputOptionSet::add_to(CLI::App& cmd) {
+  cmd.add_flag("--strict", strict, "treat unknown keys in the input files as errors (exit 2) instead of warnings");
+  cmd.add_option("--margin-db", margin_db,
+                 "keep this SNR margin (dB) inside every station's threshold: the radii shrink (overrides link.margin_db; "
+                 "needs link budgets)")
+      ->check(CLI::Range(0.0, 1000.0));
+}
+
+core::InputWarnings InputOptionSet::warnings() const {
+  return core::InputWarnings(strict ? core::InputWarnings::Policy::Strict : core::InputWarnings::Policy::Warn);
+}
+
+void print_warnings(const core::InputWarnings& warnings) {
+  for (const std::string& m : warnings.messages()) std::cerr << "cellfly: warning: " << m << '\n';
+}
+
+core::Scenario read_scenario(const std::string& path, const InputOptionSet& input) {
+  core::InputWarnings warnings = input.warnings();
+  core::Scenario sc = core::load_scenario(path, warnings);
+  print_warnings(warnings);
+  if (input.margin_db) core::set_link_margin(sc, *input.margin_db, path);
+  return sc;
+}
+
+std::vector<core::Query> read_queries(const std::string& path, const InputOptionSet& input) {
+  core::InputWarnings warnings = input.warnings();
+  std::vector<core::Query> queries = core::load_queries(path, warnings);
+  print_warnings(warnings);
+  return queries;
+}
+
 std::string plan_summary(const core::PlanResult& r, const core::Scenario& sc) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(1);
-  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations)"
-     << "   method: " << r.method << '\n';
+  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
+     << core::radius_text(sc) << ")   method: " << r.method << '\n';
   if (!r.feasible()) {
     os << "feasible: no (" << core::to_string(r.status) << ")\n";
     return os.str();

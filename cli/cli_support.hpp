@@ -1,12 +1,15 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cellfly/core/input/input_warnings.hpp"
 #include "cellfly/core/planner_registry.hpp"
 #include "cellfly/core/scenario.hpp"
 
@@ -56,6 +59,24 @@ struct PlanOptionSet {
   void add_to(CLI::App& cmd);
   [[nodiscard]] core::MethodOptions resolved() const;
 };
+
+/// How the commands that read scenarios read them: `--strict` (unknown keys in input files are
+/// errors, exit 2) and `--margin-db` (every link budget keeps that SNR margin).
+struct InputOptionSet {
+  bool strict = false;
+  std::optional<double> margin_db;
+  void add_to(CLI::App& cmd);
+  [[nodiscard]] core::InputWarnings warnings() const;
+};
+
+/// Prints each message as one line `cellfly: warning: MESSAGE` on stderr.
+void print_warnings(const core::InputWarnings& warnings);
+
+/// core::load_scenario with its warnings printed (under --strict an unknown key throws), and
+/// the margin of --margin-db applied (core::set_link_margin).
+core::Scenario read_scenario(const std::string& path, const InputOptionSet& input = {});
+/// core::load_queries with its warnings printed.
+std::vector<core::Query> read_queries(const std::string& path, const InputOptionSet& input = {});
 
 /// A human summary of one plan, a few lines.
 std::string plan_summary(const core::PlanResult& result, const core::Scenario& scenario);

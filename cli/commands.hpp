@@ -13,5 +13,6 @@ void add_campaign_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_check_command(CLI::App& app);
+void add_link_command(CLI::App& app);
 
 }  // namespace cellfly::cli

@@ -20,7 +20,7 @@ struct DemoArgs {
 
 void run_demo(const DemoArgs& a) {
   const std::filesystem::path file = a.scenario.empty() ? scenarios_dir() / "default.json" : std::filesystem::path(a.scenario);
-  const core::Scenario sc = core::load_scenario(file);
+  const core::Scenario sc = read_scenario(file.string());
   const core::PlanResult paper = core::make_planner("paper")->plan(sc);
   // The paper's Fig. 7-8 comparison: Method I commits to one sequence by centre distances.
   const core::PlanResult method1 = core::make_planner("method1")->plan(sc);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cellfly::cli::add_reproduce_command(app);
   cellfly::cli::add_generate_command(app);
   cellfly::cli::add_check_command(app);
+  cellfly::cli::add_link_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -8,6 +8,7 @@
 #include "cellfly/core/io/plan_json.hpp"
 #include "cellfly/core/io/plan_svg.hpp"
 #include "cellfly/core/scenario_json.hpp"
+#include "cellfly/core/scenario_links.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 
@@ -21,6 +22,7 @@ struct PlanArgs {
   std::string json;
   std::string svg;
   PlanOptionSet plan;
+  InputOptionSet input;
 };
 
 std::string point_text(const core::Vec2& p) {
@@ -51,8 +53,8 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
   const std::vector<core::PlanResult> results = planner->plan_queries(sc, queries);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostream& human = a.json == "-" ? std::cerr : std::cout;
-  human << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size()
-        << " stations)   method: " << planner->name() << "   queries: " << queries.size() << "   wall time: "
+  human << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
+        << core::radius_text(sc) << ")   method: " << planner->name() << "   queries: " << queries.size() << "   wall time: "
         << std::fixed << std::setprecision(3) << wall * 1e3 << " ms\n";
   nlohmann::json list = nlohmann::json::array();
   std::vector<core::PlanDrawing> drawings;
@@ -64,18 +66,23 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
     nlohmann::json doc = core::plan_to_json(results[i], one);
     doc["start"] = core::to_json(queries[i].start);
     doc["goal"] = core::to_json(queries[i].goal);
+    doc.erase("radii");  // once, at the top level
     list.push_back(std::move(doc));
     if (results[i].feasible()) drawings.push_back({&results[i], "query " + std::to_string(i), ""});
   }
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, drawings, sc.name));
   if (!a.json.empty()) {
-    write_json(a.json, {{"scenario", sc.name}, {"method", planner->name()}, {"wall_time_s", wall}, {"queries", list}});
+    write_json(a.json, {{"scenario", sc.name},
+                        {"method", planner->name()},
+                        {"wall_time_s", wall},
+                        {"radii", core::radii_to_json(sc)},
+                        {"queries", list}});
   }
 }
 
 void run_plan(const PlanArgs& a) {
-  const core::Scenario sc = core::load_scenario(a.scenario);
-  if (!a.queries.empty()) return run_queries(a, sc, core::load_queries(a.queries));
+  const core::Scenario sc = read_scenario(a.scenario, a.input);
+  if (!a.queries.empty()) return run_queries(a, sc, read_queries(a.queries, a.input));
   if (!sc.queries.empty()) return run_queries(a, sc, sc.queries);
   auto planner = core::make_planner(a.plan.method, a.plan.resolved());
   const core::PlanResult result = planner->plan(sc);
@@ -83,7 +90,11 @@ void run_plan(const PlanArgs& a) {
   std::ostream& human = a.json == "-" ? std::cerr : std::cout;
   human << plan_summary(result, sc);
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&result, "", ""}}, sc.name));
-  if (!a.json.empty()) write_json(a.json, core::plan_to_json(result, sc));
+  if (!a.json.empty()) {
+    nlohmann::json doc = core::plan_to_json(result, sc);
+    doc["radii"] = core::radii_to_json(sc);
+    write_json(a.json, doc);
+  }
 }
 
 }  // namespace
@@ -98,6 +109,7 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "write the result as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario and trajectory to FILE");
   args->plan.add_to(*cmd);
+  args->input.add_to(*cmd);
   cmd->callback([args] { run_plan(*args); });
 }
 

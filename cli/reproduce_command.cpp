@@ -32,7 +32,7 @@ void run_reproduce(const ReproduceArgs& a) {
   ctx.seed = a.seed;
   ctx.quick = a.quick;
   const std::string path = a.scenario.empty() ? (scenarios_dir() / "default.json").string() : a.scenario;
-  ctx.scenario = core::load_scenario(path);
+  ctx.scenario = read_scenario(path);
   ctx.map_name = ctx.scenario.name.empty() ? std::filesystem::path(path).stem().string() : ctx.scenario.name;
   ensure_folder(ctx.out);
   const auto t0 = std::chrono::steady_clock::now();

@@ -21,6 +21,7 @@ struct TradeoffArgs {
   std::string csv;
   std::size_t samples = 101;
   PlanOptionSet plan;
+  InputOptionSet input;
 };
 
 std::string speeds_summary(const core::EnergyParams& e, double max_speed) {
@@ -36,7 +37,7 @@ std::string speeds_summary(const core::EnergyParams& e, double max_speed) {
 }
 
 void run_tradeoff(const TradeoffArgs& a) {
-  const core::Scenario sc = core::load_scenario(a.scenario);
+  const core::Scenario sc = read_scenario(a.scenario, a.input);
   auto planner = core::make_planner(a.plan.method, a.plan.resolved());
   const core::PlanResult result = planner->plan(sc);
   const core::EnergyParams& e = sc.uav.energy;
@@ -75,6 +76,7 @@ void add_tradeoff_command(CLI::App& app) {
   cmd->add_option("--csv", args->csv, "write the boundary (speed, time, energy) to FILE");
   cmd->add_option("--samples", args->samples, "points on the boundary")->capture_default_str()->check(CLI::Range(2, 100000));
   args->plan.add_to(*cmd);
+  args->input.add_to(*cmd);
   cmd->callback([args] { run_tradeoff(*args); });
 }
 

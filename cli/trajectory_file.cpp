@@ -1,5 +1,6 @@
 #include "trajectory_file.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cellfly/core/input/did_you_mean.hpp"
+#include "cellfly/core/input/known_keys.hpp"
 #include "cellfly/core/scenario_error.hpp"
 #include "cellfly/core/scenario_limits.hpp"
 
@@ -59,7 +62,14 @@ void check_coordinate(const std::string& path, double x, const std::string& wher
   if (std::abs(x) > core::kMaxCoordinate) fail(path, where + " is out of range (|x| <= 1e9 m)");
 }
 
-TrajectoryFile parse_json(const std::string& path, const std::string& text, const core::Scenario& sc) {
+using std::literals::string_view_literals::operator""sv;
+constexpr std::array kTrajectoryKeys{"waypoints"sv, "sequence"sv, "times"sv};
+constexpr std::array kTrajectoryAliases{std::pair{"points"sv, "waypoints"sv}, std::pair{"path"sv, "waypoints"sv},
+                                        std::pair{"t"sv, "times"sv}};
+constexpr std::array kTrajectoryColumns{"x"sv, "y"sv, "t"sv};
+
+TrajectoryFile parse_json(const std::string& path, const std::string& text, const core::Scenario& sc,
+                          core::InputWarnings& warnings) {
   json doc;
   try {
     doc = json::parse(text);
@@ -70,8 +80,8 @@ TrajectoryFile parse_json(const std::string& path, const std::string& text, cons
   }
   if (!doc.is_object()) fail(path, "the top level must be a JSON object, got " + type_name(doc));
   TrajectoryFile out;
-  for (const auto& [key, value] : doc.items()) {
-    if (key != "waypoints" && key != "sequence" && key != "times") out.warnings.push_back(path + ": unknown key \"" + key + "\" (ignored)");
+  for (const std::string& message : core::unknown_keys(doc, "", {kTrajectoryKeys, kTrajectoryAliases})) {
+    warnings.add(path, message);
   }
   if (!doc.contains("waypoints")) fail(path, "missing \"waypoints\"");
   const json& w = doc["waypoints"];
@@ -138,7 +148,7 @@ double csv_number(const std::string& path, const std::string& cell, std::size_t 
   return x;
 }
 
-TrajectoryFile parse_csv(const std::string& path, const std::string& text) {
+TrajectoryFile parse_csv(const std::string& path, const std::string& text, core::InputWarnings& warnings) {
   TrajectoryFile out;
   std::stringstream in(text);
   std::string line;
@@ -158,7 +168,10 @@ TrajectoryFile parse_csv(const std::string& path, const std::string& text) {
         if (h == "x") cx = col;
         else if (h == "y") cy = col;
         else if (h == "t") ct = col;
-        else out.warnings.push_back(path + ": unknown column \"" + h + "\" (ignored)");
+        else {
+          const auto meant = core::did_you_mean(h, kTrajectoryColumns);
+          warnings.add(path, "unknown column \"" + h + "\"" + (meant ? " (did you mean \"" + *meant + "\"?)" : ""));
+        }
       }
       if (cx < 0 || cy < 0) fail(path, "line " + std::to_string(number_of_line) + ": the header must name the columns x,y[,t]");
       continue;
@@ -180,11 +193,12 @@ TrajectoryFile parse_csv(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-TrajectoryFile load_trajectory(const std::string& path, const core::Scenario& scenario) {
+TrajectoryFile load_trajectory(const std::string& path, const core::Scenario& scenario, core::InputWarnings& warnings) {
   const std::string text = read_file(path);
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) fail(path, "empty file (expected a JSON object or CSV with a header x,y[,t])");
-  TrajectoryFile out = text[first] == '{' || text[first] == '[' ? parse_json(path, text, scenario) : parse_csv(path, text);
+  TrajectoryFile out = text[first] == '{' || text[first] == '[' ? parse_json(path, text, scenario, warnings)
+                                                                  : parse_csv(path, text, warnings);
   const verify::Trajectory& t = out.trajectory;
   if (t.waypoints.size() < 2) fail(path, "a trajectory needs at least 2 waypoints, got " + std::to_string(t.waypoints.size()));
   if (!t.times.empty()) {

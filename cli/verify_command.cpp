@@ -17,10 +17,11 @@ struct VerifyArgs {
   std::string svg;
   std::size_t sequences = 0;
   PlanOptionSet plan;
+  InputOptionSet input;
 };
 
 void run_verify(const VerifyArgs& a) {
-  const core::Scenario sc = core::load_scenario(a.scenario);
+  const core::Scenario sc = read_scenario(a.scenario, a.input);
   const core::MethodOptions o = a.plan.resolved();
   const core::paper::SequenceSearchOptions search = core::paper_search_options(o);
   verify::VerifyOptions options;
@@ -57,6 +58,7 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--svg", args->svg, "draw the scenario and the planner's trajectory to FILE");
   cmd->add_option("--sequences", args->sequences, "verify the best K evaluated sequences (default: all)");
   args->plan.add_to(*cmd);
+  args->input.add_to(*cmd);
   cmd->callback([args] { run_verify(*args); });
 }
 

@@ -1,6 +1,7 @@
 #include "cellfly/core/scenario_json.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cellfly/core/input/known_keys.hpp"
 #include "cellfly/core/link_budget.hpp"
 #include "cellfly/core/scenario_limits.hpp"
 
@@ -48,11 +50,42 @@ std::string type_name(const json& v) {
   return v.type_name();
 }
 
+using std::literals::string_view_literals::operator""sv;
+
+// The keys of each object of the format (docs/cli.md "Scenario files"), and spellings users
+// write for them that edit distance alone would not suggest.
+constexpr std::array kTopKeys{"name"sv,  "description"sv, "stations"sv, "radius"sv, "radii"sv,
+                              "link"sv,  "start"sv,       "goal"sv,     "queries"sv, "uav"sv};
+constexpr std::array kTopAliases{std::pair{"r"sv, "radius"sv}, std::pair{"range"sv, "radius"sv},
+                                 std::pair{"gbs"sv, "stations"sv}, std::pair{"source"sv, "start"sv},
+                                 std::pair{"destination"sv, "goal"sv}, std::pair{"target"sv, "goal"sv}};
+constexpr std::array kStationKeys{"id"sv, "x"sv, "y"sv, "radius"sv, "link"sv};
+constexpr std::array kStationAliases{std::pair{"r"sv, "radius"sv}, std::pair{"name"sv, "id"sv}};
+constexpr std::array kUavKeys{"speed"sv, "max_speed"sv, "P0"sv, "Pi"sv, "U_tip"sv,
+                              "v0"sv,    "d0"sv,        "rho"sv, "s"sv, "A"sv};
+constexpr std::array kUavAliases{std::pair{"vmax"sv, "max_speed"sv}, std::pair{"v_max"sv, "max_speed"sv},
+                                 std::pair{"Vmax"sv, "max_speed"sv}, std::pair{"cruise_speed"sv, "speed"sv},
+                                 std::pair{"v"sv, "speed"sv}};
+constexpr std::array kLinkKeys{"model"sv,           "snr_ref_db"sv,      "snr_min_db"sv,      "uav_altitude"sv,
+                               "gbs_height"sv,      "carrier_ghz"sv,     "margin_db"sv,       "coverage_probability"sv,
+                               "tx_power_dbm"sv,    "antenna_gain_dbi"sv, "noise_figure_db"sv, "bandwidth_mhz"sv};
+constexpr std::array kLinkAliases{std::pair{"gamma0"sv, "snr_ref_db"sv}, std::pair{"s_min"sv, "snr_min_db"sv},
+                                  std::pair{"H"sv, "uav_altitude"sv}, std::pair{"altitude"sv, "uav_altitude"sv},
+                                  std::pair{"Hg"sv, "gbs_height"sv}, std::pair{"channel"sv, "model"sv},
+                                  std::pair{"fc"sv, "carrier_ghz"sv}, std::pair{"frequency"sv, "carrier_ghz"sv},
+                                  std::pair{"power"sv, "tx_power_dbm"sv}, std::pair{"margin"sv, "margin_db"sv}};
+constexpr std::array kQueryKeys{"start"sv, "goal"sv};
+
 class Reader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  Reader(std::string source, InputWarnings& warnings) : source_(std::move(source)), warnings_(&warnings) {}
 
   [[noreturn]] void fail(const std::string& what) const { throw ScenarioError(source_ + ": " + what); }
+
+  // Unknown keys of `obj` (at JSON path `path`, "" for the top level): warnings, or errors when strict.
+  void keys(const json& obj, std::string_view path, const KnownKeys& known) const {
+    for (const std::string& message : unknown_keys(obj, path, known)) warnings_->add(source_, message);
+  }
 
   double number(const json& v, const std::string& where) const {
     if (!v.is_number()) fail(where + " must be a number, got " + type_name(v));
@@ -103,40 +136,135 @@ class Reader {
 
  private:
   std::string source_;
+  InputWarnings* warnings_;
 };
 
-std::optional<double> link_radius(const json& link, const Reader& r) {
-  r.object(link, "link");
-  LinkBudget budget;
+// A "link" object (`where`: "link" or "stations[i].link") over `base`: the keys it gives
+// replace base's, the rest stay.
+LinkBudget read_link(const json& link, const std::string& where, const LinkBudget& base, const Reader& r) {
+  r.object(link, where);
+  r.keys(link, where, {kLinkKeys, kLinkAliases});
+  LinkBudget budget = base;
+  auto at = [&](const char* key) { return where + "." + key; };
   auto set = [&](const char* key, double& field, double limit) {
-    if (link.contains(key)) field = r.bounded(link[key], std::string("link.") + key, limit);
+    if (link.contains(key)) field = r.bounded(link[key], at(key), limit);
   };
+  if (link.contains("model")) {
+    const json& m = link["model"];
+    std::optional<Channel> channel;
+    if (m.is_string()) channel = parse_channel(m.get<std::string>());
+    if (!channel) {
+      r.fail(at("model") + " must be one of \"free-space\", \"rma-av\", \"uma-av\", \"umi-av\", got " +
+             (m.is_string() ? quote_for_message(m.get<std::string>()) : type_name(m)));
+    }
+    budget.channel = *channel;
+  }
   set("snr_ref_db", budget.snr_ref_db, kMaxDecibels);
   set("snr_min_db", budget.snr_min_db, kMaxDecibels);
   set("uav_altitude", budget.uav_altitude, kMaxCoordinate);
   set("gbs_height", budget.gbs_height, kMaxCoordinate);
-  const auto radius = budget.coverage_radius();
-  if (!radius) {
-    const double reach = std::pow(10.0, (budget.snr_ref_db - budget.snr_min_db) / 10.0);
-    const double dh = budget.uav_altitude - budget.gbs_height;
-    r.fail("the link budget gives no coverage at the UAV's altitude: gamma0 / s_min = " + format(reach) +
-           " m^2 <= (H - Hg)^2 = " + format(dh * dh) + " m^2");
+  if (link.contains("carrier_ghz")) {
+    budget.carrier_ghz = r.positive(link["carrier_ghz"], at("carrier_ghz"));
+    if (budget.carrier_ghz > 100.0) r.fail(at("carrier_ghz") + " = " + format(budget.carrier_ghz) + " is out of range (0 < fc <= 100 GHz)");
   }
-  return r.checked_radius(*radius, "the link budget's coverage radius");
+  if (link.contains("margin_db")) {
+    budget.margin_db = r.bounded(link["margin_db"], at("margin_db"), kMaxDecibels);
+    if (budget.margin_db < 0.0) r.fail(at("margin_db") + " must not be negative, got " + format(budget.margin_db));
+  }
+  if (link.contains("coverage_probability")) {
+    budget.coverage_probability = r.number(link["coverage_probability"], at("coverage_probability"));
+    if (!(budget.coverage_probability > 0.0 && budget.coverage_probability < 1.0)) {
+      r.fail(at("coverage_probability") + " must be in (0, 1), got " + format(budget.coverage_probability));
+    }
+  }
+  const bool gives_power = link.contains("tx_power_dbm") || link.contains("antenna_gain_dbi") ||
+                           link.contains("noise_figure_db") || link.contains("bandwidth_mhz");
+  if (gives_power && link.contains("snr_ref_db")) {
+    r.fail(where + ": give either snr_ref_db or the transmit budget (tx_power_dbm, antenna_gain_dbi, noise_figure_db, "
+                   "bandwidth_mhz), not both");
+  }
+  if (link.contains("snr_ref_db")) budget.power.reset();
+  if (gives_power) {
+    TransmitPower power = budget.power.value_or(TransmitPower{});
+    set("tx_power_dbm", power.tx_power_dbm, kMaxDecibels);
+    set("antenna_gain_dbi", power.antenna_gain_dbi, kMaxDecibels);
+    set("noise_figure_db", power.noise_figure_db, kMaxDecibels);
+    if (link.contains("bandwidth_mhz")) {
+      power.bandwidth_mhz = r.positive(link["bandwidth_mhz"], at("bandwidth_mhz"));
+      if (power.bandwidth_mhz > 1e6) r.fail(at("bandwidth_mhz") + " = " + format(power.bandwidth_mhz) + " is out of range (<= 1e6 MHz)");
+    }
+    budget.power = power;
+  }
+  if (budget.power) budget.snr_ref_db = budget.power->snr_ref_db(budget.carrier_ghz);
+  if (budget.channel == Channel::FreeSpace && link.contains("coverage_probability")) {
+    r.fail(at("coverage_probability") + " applies to the 3GPP models (rma-av, uma-av, umi-av); the free-space model has no fading");
+  }
+  if (const auto error = height_error(budget.channel, budget.uav_altitude)) r.fail(where + ": " + *error);
+  return budget;
 }
 
-std::optional<double> shared_radius(const json& doc, const Reader& r) {
+// The radius `budget` gives, or the loader's error; `owner` ("" or "stations[i]: ") prefixes it.
+double link_radius(const LinkBudget& budget, const std::string& owner, const Reader& r) {
+  const auto radius = budget.coverage_radius();
+  if (!radius && budget.channel == Channel::FreeSpace) {
+    const double reach = std::pow(10.0, (budget.snr_ref_db - budget.snr_min_db - budget.margin_db) / 10.0);
+    const double dh = budget.uav_altitude - budget.gbs_height;
+    r.fail(owner + "the link budget gives no coverage at the UAV's altitude: gamma0 / s_min = " + format(reach) +
+           " m^2 <= (H - Hg)^2 = " + format(dh * dh) + " m^2" + (budget.margin_db > 0.0 ? " (with the margin)" : ""));
+  }
+  if (!radius) {
+    r.fail(owner + "the link budget gives no coverage at the UAV's altitude: P(snr >= " +
+           format(budget.snr_min_db + budget.margin_db) + " dB) = " + format(budget.coverage_probability_at(0.0)) +
+           " above the station, below coverage_probability = " + format(budget.coverage_probability));
+  }
+  return r.checked_radius(*radius, owner + "the link budget's coverage radius");
+}
+
+// The scenario-wide radius: "radius", or the radius of "link" (then links[0]).
+struct SharedRadius {
+  std::optional<double> radius;
+  LinkBudget link;       ///< the scenario's budget (defaults without "link"), the base of the stations'
+  bool from_link = false;
+};
+
+SharedRadius shared_radius(const json& doc, const Reader& r) {
   const bool has_radius = doc.contains("radius");
   const bool has_link = doc.contains("link");
   if (has_radius && has_link) r.fail("give either \"radius\" or \"link\", not both");
-  if (has_radius) return r.radius(doc["radius"], "radius");
-  if (has_link) return link_radius(doc["link"], r);
-  return std::nullopt;
+  SharedRadius out;
+  if (has_radius) out.radius = r.radius(doc["radius"], "radius");
+  if (has_link) {
+    out.link = read_link(doc["link"], "link", LinkBudget{}, r);
+    out.radius = link_radius(out.link, "", r);
+    out.from_link = true;
+  }
+  return out;
 }
+
+// Resolved budgets, each distinct one stored once in Scenario::links.
+class LinkTable {
+ public:
+  explicit LinkTable(std::vector<LinkBudget>& links) : links_(links) {}
+  // The index of `budget` in links, and its radius.
+  std::pair<int, double> add(const LinkBudget& budget, const std::string& owner, const Reader& r) {
+    const auto found = index_.find(budget);
+    if (found != index_.end()) return found->second;
+    const double radius = link_radius(budget, owner, r);
+    links_.push_back(budget);
+    const std::pair<int, double> entry{static_cast<int>(links_.size() - 1), radius};
+    index_.emplace(budget, entry);
+    return entry;
+  }
+
+ private:
+  std::vector<LinkBudget>& links_;
+  std::map<LinkBudget, std::pair<int, double>> index_;
+};
 
 void read_uav(const json& doc, const Reader& r, UavParams& uav) {
   if (!doc.contains("uav")) return;
   const json& u = r.object(doc["uav"], "uav");
+  r.keys(u, "uav", {kUavKeys, kUavAliases});
   auto set = [&](const char* key, double& field) {
     if (u.contains(key)) field = r.positive(u[key], std::string("uav.") + key);
   };
@@ -156,8 +284,8 @@ void read_uav(const json& doc, const Reader& r, UavParams& uav) {
   }
 }
 
-Station read_station(const json& s, std::size_t i, const json* radii, std::optional<double> common,
-                     const Reader& r) {
+Station read_station(const json& s, std::size_t i, const json* radii, const SharedRadius& common,
+                     LinkTable& links, const Reader& r) {
   const std::string where = "stations[" + std::to_string(i) + "]";
   Station st;
   st.id = "g";
@@ -167,6 +295,7 @@ Station read_station(const json& s, std::size_t i, const json* radii, std::optio
     if (s.size() != 2) r.fail(where + " must be [x, y], got an array of " + std::to_string(s.size()));
     st.position = r.point(s, where);
   } else if (s.is_object()) {
+    r.keys(s, where, {kStationKeys, kStationAliases});
     if (!s.contains("x")) r.fail(where + " has no \"x\"");
     if (!s.contains("y")) r.fail(where + " has no \"y\"");
     st.position = {r.coordinate(s["x"], where + ".x"), r.coordinate(s["y"], where + ".y")};
@@ -175,12 +304,19 @@ Station read_station(const json& s, std::size_t i, const json* radii, std::optio
       st.id = s["id"].get<std::string>();
       if (st.id.empty()) r.fail(where + ".id is empty");
     }
+    if (s.contains("radius") && s.contains("link")) r.fail(where + ": give either \"radius\" or \"link\", not both");
     if (s.contains("radius")) radius = r.radius(s["radius"], where + ".radius");
+    if (s.contains("link")) {
+      const auto [k, own] = links.add(read_link(s["link"], where + ".link", common.link, r), where + ": ", r);
+      st.link = k;
+      radius = own;
+    }
   } else {
     r.fail(where + " must be [x, y] or an object with \"x\" and \"y\", got " + type_name(s));
   }
   if (!radius && radii != nullptr) radius = r.radius((*radii)[i], "radii[" + std::to_string(i) + "]");
-  if (!radius) radius = common;
+  if (!radius && common.from_link) st.link = 0;
+  if (!radius) radius = common.radius;
   if (!radius) r.fail("no coverage radius for " + where + ": give \"radius\", \"radii\" or \"link\"");
   st.radius = *radius;
   return st;
@@ -262,6 +398,7 @@ std::vector<Query> read_queries(const json& list, const std::string& where, cons
     const std::string at = where + "[" + std::to_string(i) + "]";
     const json& q = list[i];
     if (!q.is_object()) r.fail(at + " must be an object with \"start\" and \"goal\", got " + type_name(q));
+    r.keys(q, at, {kQueryKeys});
     if (!q.contains("start")) r.fail(at + " has no \"start\"");
     if (!q.contains("goal")) r.fail(at + " has no \"goal\"");
     out.push_back({r.point(q["start"], at + ".start"), r.point(q["goal"], at + ".goal")});
@@ -296,9 +433,15 @@ std::string read_capped(const std::filesystem::path& path, std::size_t max_bytes
 }  // namespace
 
 Scenario parse_scenario(std::string_view json_text, const std::string& source) {
-  const Reader r(source);
+  InputWarnings ignored;
+  return parse_scenario(json_text, source, ignored);
+}
+
+Scenario parse_scenario(std::string_view json_text, const std::string& source, InputWarnings& warnings) {
+  const Reader r(source, warnings);
   const json doc = parse_document(json_text, r);
   if (!doc.is_object()) r.fail("the top level must be a JSON object, got " + type_name(doc));
+  r.keys(doc, "", {kTopKeys, kTopAliases});
 
   Scenario sc;
   if (doc.contains("name")) {
@@ -314,7 +457,9 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
     r.fail("too many stations (" + std::to_string(stations.size()) + " > 1,000,000)");
   }
 
-  const std::optional<double> common = shared_radius(doc, r);
+  const SharedRadius common = shared_radius(doc, r);
+  LinkTable links(sc.links);
+  if (common.from_link) (void)links.add(common.link, "", r);  // links[0]
   const json* radii = nullptr;
   if (doc.contains("radii")) {
     radii = &doc["radii"];
@@ -328,7 +473,7 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
   std::map<std::string, std::size_t> first_with_id;
   sc.stations.reserve(stations.size());
   for (std::size_t i = 0; i < stations.size(); ++i) {
-    Station st = read_station(stations[i], i, radii, common, r);
+    Station st = read_station(stations[i], i, radii, common, links, r);
     const auto [it, fresh] = first_with_id.emplace(st.id, i);
     if (!fresh) {
       r.fail("duplicate station id " + quote_for_message(st.id) + " (stations[" + std::to_string(it->second) + "] and stations[" +
@@ -350,13 +495,23 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
 Scenario load_scenario(const std::filesystem::path& path) { return load_scenario(path, kMaxScenarioBytes); }
 
 Scenario load_scenario(const std::filesystem::path& path, std::size_t max_bytes) {
-  Scenario sc = parse_scenario(read_capped(path, max_bytes, "scenario file"), path.string());
+  InputWarnings ignored;
+  return load_scenario(path, ignored, max_bytes);
+}
+
+Scenario load_scenario(const std::filesystem::path& path, InputWarnings& warnings, std::size_t max_bytes) {
+  Scenario sc = parse_scenario(read_capped(path, max_bytes, "scenario file"), path.string(), warnings);
   if (sc.name.empty()) sc.name = path.stem().string();
   return sc;
 }
 
 std::vector<Query> parse_queries(std::string_view json_text, const std::string& source) {
-  const Reader r(source);
+  InputWarnings ignored;
+  return parse_queries(json_text, source, ignored);
+}
+
+std::vector<Query> parse_queries(std::string_view json_text, const std::string& source, InputWarnings& warnings) {
+  const Reader r(source, warnings);
   const json doc = parse_document(json_text, r, "a JSON array");
   if (!doc.is_array()) {
     r.fail("the top level must be an array of {\"start\": [x, y], \"goal\": [x, y]}, got " + type_name(doc));
@@ -365,7 +520,12 @@ std::vector<Query> parse_queries(std::string_view json_text, const std::string& 
 }
 
 std::vector<Query> load_queries(const std::filesystem::path& path) {
-  return parse_queries(read_capped(path, kMaxScenarioBytes, "queries file"), path.string());
+  InputWarnings ignored;
+  return load_queries(path, ignored);
+}
+
+std::vector<Query> load_queries(const std::filesystem::path& path, InputWarnings& warnings) {
+  return parse_queries(read_capped(path, kMaxScenarioBytes, "queries file"), path.string(), warnings);
 }
 
 std::string scenario_to_json(const Scenario& sc) {

@@ -89,6 +89,7 @@ json expect_each_equals_a_single_plan(const std::string& method, const std::stri
     got.erase("start");
     got.erase("goal");
     got["scenario"] = "ell";
+    got["radii"] = doc["radii"];  // given once for the network, not per query
     expect_same_json(without_timing(got), without_timing(single_plan(dir, list[i], method, extra)), "query");
   }
   EXPECT_TRUE(doc["queries"][0]["feasible"].get<bool>());

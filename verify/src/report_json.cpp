@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cellfly/core/io/plan_json.hpp"
+#include "cellfly/core/scenario_links.hpp"
 
 namespace cellfly::verify {
 
@@ -60,6 +61,7 @@ json report_to_json(const VerificationReport& report, const core::Scenario& scen
   out["global_lower_bound"] = number_or_null(report.global_lower_bound);
   out["optimal_over_all_sequences"] = report.optimal_over_all_sequences;
   out["plan"] = core::plan_to_json(report.plan, scenario);
+  out["radii"] = core::radii_to_json(scenario);
   json sequences = json::array();
   for (const SequenceVerification& v : report.sequences) {
     json s;
@@ -126,8 +128,8 @@ json report_to_json(const VerificationReport& report, const core::Scenario& scen
 
 std::string report_table(const VerificationReport& report, const core::Scenario& scenario, const VerifyOptions& options) {
   std::ostringstream os;
-  os << "scenario: " << scenario.name << " (" << scenario.stations.size() << " stations), method " << report.method
-     << "\n";
+  os << "scenario: " << scenario.name << " (" << scenario.stations.size() << " stations, "
+     << core::radius_text(scenario) << "), method " << report.method << "\n";
   if (!report.plan.feasible()) {
     os << "infeasible (" << core::to_string(report.plan.status) << "): nothing to verify\n";
     return os.str();

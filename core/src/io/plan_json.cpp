@@ -4,6 +4,12 @@ namespace cellfly::core {
 
 nlohmann::json to_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
 
+nlohmann::json radii_to_json(const Scenario& scenario) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Station& s : scenario.stations) out.push_back(s.radius);
+  return out;
+}
+
 nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
   using nlohmann::json;
   json out;

@@ -72,5 +72,21 @@ TEST(CampaignConfigJson, DefaultsForMissingKeysAndErrorsForBadOnes) {
   }
 }
 
+// The same unknown-key message as the scenario reader's (core::unknown_keys), as an error.
+TEST(CampaignConfigJson, UnknownKeyNamesPathAndSuggestion) {
+  try {
+    (void)campaign_config_from_json({{"layout", {{"raduis", 3.0}}}}, "my.json");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "my.json: unknown key \"raduis\" at layout.raduis (did you mean \"radius\"?)");
+  }
+  try {
+    (void)campaign_config_from_json({{"instance", 3}}, "my.json");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "my.json: unknown key \"instance\" at the top level (did you mean \"instances\"?)");
+  }
+}
+
 }  // namespace
 }  // namespace cellfly::verify

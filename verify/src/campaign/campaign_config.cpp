@@ -1,16 +1,21 @@
 #include "cellfly/verify/campaign/campaign_config.hpp"
 
 #include <algorithm>
+#include <array>
+#include <span>
+#include <string_view>
 #include <charconv>
 #include <cmath>
 #include <set>
 #include <stdexcept>
 
 #include "cellfly/core/generators/rng.hpp"
+#include "cellfly/core/input/known_keys.hpp"
 
 namespace cellfly::verify {
 
 using nlohmann::json;
+using std::literals::string_view_literals::operator""sv;
 
 Shard parse_shard(std::string_view text) {
   const auto slash = text.find('/');
@@ -104,14 +109,11 @@ class Reader {
 
   [[noreturn]] void fail(const std::string& what) const { throw std::invalid_argument(source_ + ": " + what); }
 
-  void only(const json& obj, const std::string& where, std::initializer_list<const char*> keys,
-            std::initializer_list<const char*> ignored = {}) const {
-    if (!obj.is_object()) fail(where + " must be an object");
-    for (const auto& [key, value] : obj.items()) {
-      const bool known = std::any_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }) ||
-                         std::any_of(ignored.begin(), ignored.end(), [&](const char* k) { return key == k; });
-      if (!known) fail("unknown key \"" + key + "\" in " + where);
-    }
+  // Unknown keys are errors here: a campaign is long, and a typo must not run on defaults.
+  void only(const json& obj, const std::string& where, std::span<const std::string_view> keys) const {
+    if (!obj.is_object()) fail((where.empty() ? std::string("the campaign") : "\"" + where + "\"") + " must be an object");
+    const std::vector<std::string> unknown = core::unknown_keys(obj, where, {keys});
+    if (!unknown.empty()) fail(unknown.front());
   }
 
   template <class T>
@@ -142,8 +144,10 @@ class Reader {
 
 CampaignConfig campaign_config_from_json(const json& doc, const std::string& source) {
   const Reader r(source);
-  r.only(doc, "the campaign", {"instances", "stations", "seed", "methods", "layout", "method_options"},
-         {"shard", "version", "merged_from"});
+  // shard, version and merged_from are what cellfly adds to a stored campaign.json: ignored.
+  static constexpr std::array kCampaignKeys{"instances"sv, "stations"sv, "seed"sv,    "methods"sv,    "layout"sv,
+                                            "method_options"sv, "shard"sv, "version"sv, "merged_from"sv};
+  r.only(doc, "", kCampaignKeys);
   CampaignConfig c;
   r.unsigned_number(doc, "instances", c.instances);
   r.unsigned_number(doc, "seed", c.seed);
@@ -167,7 +171,9 @@ CampaignConfig campaign_config_from_json(const json& doc, const std::string& sou
   }
   if (doc.contains("layout")) {
     const json& g = doc["layout"];
-    r.only(g, "\"layout\"", {"type", "radius", "width", "height", "isd", "jitter", "hole_probability"});
+    static constexpr std::array kLayoutKeys{"type"sv, "radius"sv, "width"sv, "height"sv,
+                                            "isd"sv,  "jitter"sv, "hole_probability"sv};
+    r.only(g, "layout", kLayoutKeys);
     if (g.contains("type")) {
       if (!g["type"].is_string()) r.fail("\"layout.type\" must be \"uniform\" or \"hex\"");
       try {
@@ -185,9 +191,10 @@ CampaignConfig campaign_config_from_json(const json& doc, const std::string& sou
   }
   if (doc.contains("method_options")) {
     const json& m = doc["method_options"];
-    r.only(m, "\"method_options\"",
-           {"tolerance", "max_iterations", "branch_and_bound", "optimum_floor", "max_sequences", "max_expansions",
-            "quantisation"});
+    static constexpr std::array kMethodOptionKeys{"tolerance"sv,     "max_iterations"sv, "branch_and_bound"sv,
+                                                  "optimum_floor"sv, "max_sequences"sv,  "max_expansions"sv,
+                                                  "quantisation"sv};
+    r.only(m, "method_options", kMethodOptionKeys);
     core::MethodOptions& o = c.method_options;
     r.number(m, "tolerance", o.tolerance);
     r.integer(m, "max_iterations", o.max_iterations);

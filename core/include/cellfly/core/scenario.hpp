@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cellfly/core/energy_params.hpp"
+#include "cellfly/core/link_budget.hpp"
 #include "cellfly/geometry/disk.hpp"
 
 namespace cellfly::core {
@@ -16,6 +17,9 @@ struct Station {
   std::string id;
   Vec2 position{0.0, 0.0};
   double radius = 0.0;
+  /// Index into Scenario::links of the budget this radius comes from; -1 when the file gave
+  /// the radius itself (then the SNR along a path is unknown).
+  int link = -1;
 
   [[nodiscard]] Disk disk() const { return {position, radius}; }
 };
@@ -42,6 +46,15 @@ struct Scenario {
   /// Further start -> goal pairs on the same network (the file's optional "queries"), for
   /// Planner::plan_queries; plan() answers start -> goal only.
   std::vector<Query> queries;
+  /// The distinct resolved link budgets of the stations (the scenario's "link", then each
+  /// station's own where it differs); Station::link indexes them.
+  std::vector<LinkBudget> links;
+
+  /// The budget behind station i's radius, or nullptr when the radius was given directly.
+  [[nodiscard]] const LinkBudget* link_of(std::size_t i) const {
+    const int k = stations[i].link;
+    return k < 0 ? nullptr : &links[static_cast<std::size_t>(k)];
+  }
 
   [[nodiscard]] std::vector<Disk> disks() const;
   [[nodiscard]] Disk disk(std::size_t i) const { return stations[i].disk(); }
