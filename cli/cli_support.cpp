@@ -100,6 +100,20 @@ std::vector<core::Query> read_queries(const std::string& path, const InputOption
   return queries;
 }
 
+core::LonLatOf lonlat_of(const core::Scenario& /*scenario*/) { return {}; }  // every scenario is planar so far
+
+void add_timeseries_options(CLI::App& cmd, std::string& file, double& dt) {
+  cmd.add_option("--timeseries", file,
+                 "write the flight as CSV to FILE, sampled every --dt seconds at uav.speed: t, x, y, lon, lat, "
+                 "serving_station, distance_m, snr_db, margin_db");
+  cmd.add_option("--dt", dt, "sampling step of --timeseries, seconds")->capture_default_str()->check(CLI::PositiveNumber);
+}
+
+std::string flight_timeseries(const core::Scenario& sc, const core::PlanResult& plan, double dt) {
+  if (!plan.feasible()) return core::timeseries_csv(sc, {});
+  return core::timeseries_csv(sc, core::sample_path(sc, plan, sc.uav.speed, dt), lonlat_of(sc));
+}
+
 std::string plan_summary(const core::PlanResult& r, const core::Scenario& sc) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(1);

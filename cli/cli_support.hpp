@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cellfly/core/input/input_warnings.hpp"
+#include "cellfly/core/io/timeseries_csv.hpp"
 #include "cellfly/core/planner_registry.hpp"
 #include "cellfly/core/scenario.hpp"
 
@@ -77,6 +78,17 @@ void print_warnings(const core::InputWarnings& warnings);
 core::Scenario read_scenario(const std::string& path, const InputOptionSet& input = {});
 /// core::load_queries with its warnings printed.
 std::vector<core::Query> read_queries(const std::string& path, const InputOptionSet& input = {});
+
+/// Longitude/latitude of the scenario's planar points for the outputs that carry them
+/// (--timeseries): empty for planar scenarios, the inverse of the loader's projection for a
+/// scenario in lon/lat.
+core::LonLatOf lonlat_of(const core::Scenario& scenario);
+
+/// `--timeseries FILE` and `--dt SECONDS` on a command that plans one flight.
+void add_timeseries_options(CLI::App& cmd, std::string& file, double& dt);
+/// The plan's flight as the CSV of core::timeseries_csv, sampled every dt seconds at uav.speed;
+/// the header alone for an infeasible plan.
+std::string flight_timeseries(const core::Scenario& scenario, const core::PlanResult& plan, double dt);
 
 /// A human summary of one plan, a few lines.
 std::string plan_summary(const core::PlanResult& result, const core::Scenario& scenario);

@@ -7,6 +7,7 @@
 
 #include "cellfly/core/io/plan_json.hpp"
 #include "cellfly/core/io/plan_svg.hpp"
+#include "cellfly/core/io/timeseries_csv.hpp"
 #include "cellfly/core/scenario_json.hpp"
 #include "cellfly/core/scenario_links.hpp"
 #include "cli_support.hpp"
@@ -21,6 +22,8 @@ struct PlanArgs {
   std::string queries;
   std::string json;
   std::string svg;
+  std::string timeseries;
+  double dt = 1.0;
   PlanOptionSet plan;
   InputOptionSet input;
 };
@@ -82,6 +85,8 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
 
 void run_plan(const PlanArgs& a) {
   const core::Scenario sc = read_scenario(a.scenario, a.input);
+  const bool several = !a.queries.empty() || !sc.queries.empty();
+  if (several && !a.timeseries.empty()) throw UsageError("--timeseries samples one flight: it does not apply to several queries");
   if (!a.queries.empty()) return run_queries(a, sc, read_queries(a.queries, a.input));
   if (!sc.queries.empty()) return run_queries(a, sc, sc.queries);
   auto planner = core::make_planner(a.plan.method, a.plan.resolved());
@@ -90,6 +95,7 @@ void run_plan(const PlanArgs& a) {
   std::ostream& human = a.json == "-" ? std::cerr : std::cout;
   human << plan_summary(result, sc);
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&result, "", ""}}, sc.name));
+  if (!a.timeseries.empty()) write_text(a.timeseries, flight_timeseries(sc, result, a.dt));
   if (!a.json.empty()) {
     nlohmann::json doc = core::plan_to_json(result, sc);
     doc["radii"] = core::radii_to_json(sc);
@@ -108,6 +114,7 @@ void add_plan_command(CLI::App& app) {
                   "start and goal: [{\"start\": [x, y], \"goal\": [x, y]}, ...]");
   cmd->add_option("--json", args->json, "write the result as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario and trajectory to FILE");
+  add_timeseries_options(*cmd, args->timeseries, args->dt);
   args->plan.add_to(*cmd);
   args->input.add_to(*cmd);
   cmd->callback([args] { run_plan(*args); });

@@ -16,6 +16,8 @@ struct VerifyArgs {
   std::string json;
   std::string svg;
   std::size_t sequences = 0;
+  std::string timeseries;
+  double dt = 1.0;
   PlanOptionSet plan;
   InputOptionSet input;
 };
@@ -42,6 +44,7 @@ void run_verify(const VerifyArgs& a) {
   std::ostream& human = a.json == "-" ? std::cerr : std::cout;
   human << verify::report_table(report, sc, options);
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&report.plan, "", ""}}, sc.name));
+  if (!a.timeseries.empty()) write_text(a.timeseries, flight_timeseries(sc, report.plan, a.dt));
   if (!a.json.empty()) write_json(a.json, verify::report_to_json(report, sc, options));
 }
 
@@ -57,6 +60,7 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "write the report as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario and the planner's trajectory to FILE");
   cmd->add_option("--sequences", args->sequences, "verify the best K evaluated sequences (default: all)");
+  add_timeseries_options(*cmd, args->timeseries, args->dt);
   args->plan.add_to(*cmd);
   args->input.add_to(*cmd);
   cmd->callback([args] { run_verify(*args); });
