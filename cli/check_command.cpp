@@ -13,6 +13,7 @@
 #include "cellfly/core/io/plan_svg.hpp"
 #include "cellfly/core/scenario_json.hpp"
 #include "cellfly/verify/check_json.hpp"
+#include "cellfly/core/scenario_links.hpp"
 #include "cellfly/verify/check_trajectory.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -32,12 +33,14 @@ struct CheckArgs {
   std::string svg;
   MissionOverride mission;
   GeoJsonOutput geojson;
+  InputOptionSet input;
 };
 
 std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, std::size_t waypoints) {
   std::ostringstream os;
   os << std::setprecision(9);
-  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations)   trajectory: "
+  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
+     << core::radius_text(sc) << ")   trajectory: "
      << waypoints << " waypoints\n";
   os << "feasible (exact): " << (c.feasible ? "yes" : "no") << "   length: " << c.length << " m (proved in ["
      << std::setprecision(17) << c.length_bounds[0] << ", " << c.length_bounds[1] << "])\n" << std::setprecision(9);
@@ -87,11 +90,12 @@ core::PlanStatus optimum_plan_status(const std::string& status) {
 
 void run_check(const CheckArgs& a) {
   a.geojson.check_stdout(a.json);
-  core::Scenario sc = core::load_scenario(a.scenario);
+  core::Scenario sc = read_scenario(a.scenario, a.input);
   a.mission.apply(sc);
-  TrajectoryFile file = load_trajectory(a.trajectory, sc);
+  core::InputWarnings warnings = a.input.warnings();
+  TrajectoryFile file = load_trajectory(a.trajectory, sc, warnings);
+  print_warnings(warnings);
   file.trajectory.waypoints = waypoints_in_metres(sc, file.trajectory.waypoints, a.trajectory);
-  for (const std::string& w : file.warnings) std::cerr << "cellfly: warning: " << w << '\n';
   const verify::PreparedNetwork network(sc);
   const verify::TrajectoryCheck c = verify::check_trajectory(network, sc, file.trajectory);
   for (const std::string& w : c.warnings) std::cerr << "cellfly: warning: " << a.trajectory << ": " << w << '\n';
@@ -99,6 +103,7 @@ void run_check(const CheckArgs& a) {
   human << summary(c, sc, file.trajectory.waypoints.size());
   human << geodetic_summary(sc, file.trajectory.waypoints);
   nlohmann::json doc = verify::check_to_json(c, sc, a.trajectory);
+  doc["radii"] = core::radii_to_json(sc);
   if (const core::PlanStatus status = optimum_plan_status(c.optimum_status); status != core::PlanStatus::Planned) {
     const std::vector<core::Vec2>& w = file.trajectory.waypoints;
     const core::InfeasibilityDiagnosis d = core::diagnose_infeasible(sc, w.front(), w.back(), status);
@@ -150,6 +155,7 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("--svg", args->svg, "draw the scenario, the trajectory (uncovered stretches highlighted) and the optimum");
   args->geojson.add_to(*cmd);
   args->mission.add_to(*cmd);
+  args->input.add_to(*cmd);
   cmd->callback([args] { run_check(*args); });
 }
 

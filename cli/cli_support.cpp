@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "cellfly/core/io/atomic_file.hpp"
+#include "cellfly/core/scenario_json.hpp"
+#include "cellfly/core/scenario_links.hpp"
 
 namespace cellfly::cli {
 
@@ -107,11 +109,62 @@ core::MethodParameters PlanOptionSet::resolved() const {
   return parameters;
 }
 
+void InputOptionSet::add_to(CLI::App& cmd) {
+  cmd.add_flag("--strict", strict, "treat unknown keys in the input files as errors (exit 2) instead of warnings");
+  cmd.add_option("--margin-db", margin_db,
+                 "keep this SNR margin (dB) inside every station's threshold: the radii shrink (overrides link.margin_db; "
+                 "needs link budgets)")
+      ->check(CLI::Range(0.0, 1000.0));
+}
+
+core::InputWarnings InputOptionSet::warnings() const {
+  return core::InputWarnings(strict ? core::InputWarnings::Policy::Strict : core::InputWarnings::Policy::Warn);
+}
+
+void print_warnings(const core::InputWarnings& warnings) {
+  for (const std::string& m : warnings.messages()) std::cerr << "cellfly: warning: " << m << '\n';
+}
+
+core::Scenario read_scenario(const std::string& path, const InputOptionSet& input) {
+  core::InputWarnings warnings = input.warnings();
+  core::Scenario sc = core::load_scenario(path, warnings);
+  print_warnings(warnings);
+  if (input.margin_db) core::set_link_margin(sc, *input.margin_db, path);
+  return sc;
+}
+
+std::vector<core::Query> read_queries(const std::string& path, const InputOptionSet& input) {
+  core::InputWarnings warnings = input.warnings();
+  std::vector<core::Query> queries = core::load_queries(path, warnings);
+  print_warnings(warnings);
+  return queries;
+}
+
+core::LonLatOf lonlat_of(const core::Scenario& scenario) {
+  if (!scenario.projection) return {};
+  return [projection = *scenario.projection](const core::Vec2& p) {
+    const core::Vec2 ll = projection.to_lonlat(p);
+    return std::array<double, 2>{ll.x(), ll.y()};
+  };
+}
+
+void add_timeseries_options(CLI::App& cmd, std::string& file, double& dt) {
+  cmd.add_option("--timeseries", file,
+                 "write the flight as CSV to FILE, sampled every --dt seconds at uav.speed: t, x, y, lon, lat, "
+                 "serving_station, distance_m, snr_db, margin_db");
+  cmd.add_option("--dt", dt, "sampling step of --timeseries, seconds")->capture_default_str()->check(CLI::PositiveNumber);
+}
+
+std::string flight_timeseries(const core::Scenario& sc, const core::PlanResult& plan, double dt) {
+  if (!plan.feasible()) return core::timeseries_csv(sc, {});
+  return core::timeseries_csv(sc, core::sample_path(sc, plan, sc.uav.speed, dt), lonlat_of(sc));
+}
+
 std::string plan_summary(const core::PlanResult& r, const core::Scenario& sc) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(1);
-  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations)"
-     << "   method: " << r.method << '\n';
+  os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
+     << core::radius_text(sc) << ")   method: " << r.method << '\n';
   if (!r.feasible()) {
     os << "feasible: no (" << core::to_string(r.status) << ")\n";
     return os.str();

@@ -2,12 +2,16 @@
 
 #include <deque>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cellfly/core/input/input_warnings.hpp"
+#include "cellfly/core/io/timeseries_csv.hpp"
 #include "cellfly/core/planner_registry.hpp"
 #include "cellfly/core/scenario.hpp"
 
@@ -72,6 +76,35 @@ class PlanOptionSet {
   };
   std::deque<Flag> flags_;  // CLI11 keeps pointers to text and set
 };
+
+/// How the commands that read scenarios read them: `--strict` (unknown keys in input files are
+/// errors, exit 2) and `--margin-db` (every link budget keeps that SNR margin).
+struct InputOptionSet {
+  bool strict = false;
+  std::optional<double> margin_db;
+  void add_to(CLI::App& cmd);
+  [[nodiscard]] core::InputWarnings warnings() const;
+};
+
+/// Prints each message as one line `cellfly: warning: MESSAGE` on stderr.
+void print_warnings(const core::InputWarnings& warnings);
+
+/// core::load_scenario with its warnings printed (under --strict an unknown key throws), and
+/// the margin of --margin-db applied (core::set_link_margin).
+core::Scenario read_scenario(const std::string& path, const InputOptionSet& input = {});
+/// core::load_queries with its warnings printed.
+std::vector<core::Query> read_queries(const std::string& path, const InputOptionSet& input = {});
+
+/// Longitude/latitude of the scenario's planar points for the outputs that carry them
+/// (--timeseries): empty for planar scenarios, the inverse of the loader's projection for a
+/// scenario in lon/lat.
+core::LonLatOf lonlat_of(const core::Scenario& scenario);
+
+/// `--timeseries FILE` and `--dt SECONDS` on a command that plans one flight.
+void add_timeseries_options(CLI::App& cmd, std::string& file, double& dt);
+/// The plan's flight as the CSV of core::timeseries_csv, sampled every dt seconds at uav.speed;
+/// the header alone for an infeasible plan.
+std::string flight_timeseries(const core::Scenario& scenario, const core::PlanResult& plan, double dt);
 
 /// A human summary of one plan, a few lines.
 std::string plan_summary(const core::PlanResult& result, const core::Scenario& scenario);

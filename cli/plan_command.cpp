@@ -10,7 +10,9 @@
 #include "cellfly/core/io/diagnosis_output.hpp"
 #include "cellfly/core/io/plan_json.hpp"
 #include "cellfly/core/io/plan_svg.hpp"
+#include "cellfly/core/io/timeseries_csv.hpp"
 #include "cellfly/core/scenario_json.hpp"
+#include "cellfly/core/scenario_links.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "geodetic_summary.hpp"
@@ -28,7 +30,10 @@ struct PlanArgs {
   std::string svg;
   MissionOverride mission;
   GeoJsonOutput geojson;
+  std::string timeseries;
+  double dt = 1.0;
   PlanOptionSet plan;
+  InputOptionSet input;
 };
 
 // In the scenario's coordinates.
@@ -40,8 +45,8 @@ std::string point_text(const core::Vec2& p, const core::Scenario& sc) {
 }
 
 // A queries file in the scenario's coordinates, in metres.
-std::vector<core::Query> queries_file(const std::string& path, const core::Scenario& sc) {
-  std::vector<core::Query> queries = core::load_queries(path);
+std::vector<core::Query> queries_file(const std::string& path, const core::Scenario& sc, const InputOptionSet& input) {
+  std::vector<core::Query> queries = read_queries(path, input);
   if (!sc.projection) return queries;
   try {
     for (std::size_t i = 0; i < queries.size(); ++i) {
@@ -90,8 +95,8 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
   const std::vector<core::PlanResult> results = planner->plan_queries(sc, queries);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostream& human = a.json == "-" || a.geojson.on_stdout() ? std::cerr : std::cout;
-  human << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size()
-        << " stations)   method: " << planner->name() << "   queries: " << queries.size() << "   wall time: "
+  human << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
+        << core::radius_text(sc) << ")   method: " << planner->name() << "   queries: " << queries.size() << "   wall time: "
         << std::fixed << std::setprecision(3) << wall * 1e3 << " ms\n";
   nlohmann::json list = nlohmann::json::array();
   std::vector<core::PlanDrawing> drawings;
@@ -116,6 +121,7 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
       human << indented(core::diagnosis_text(d, one));
       doc["diagnosis"] = core::diagnosis_to_json(d, one);
     }
+    doc.erase("radii");  // once, at the top level
     list.push_back(std::move(doc));
     if (results[i].feasible()) {
       drawings.push_back({&results[i], "query " + std::to_string(i), ""});
@@ -125,20 +131,26 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, drawings, sc.name));
   a.geojson.write(sc, paths);
   if (!a.json.empty()) {
-    write_json(a.json, {{"scenario", sc.name}, {"method", planner->name()}, {"wall_time_s", wall}, {"queries", list}});
+    write_json(a.json, {{"scenario", sc.name},
+                        {"method", planner->name()},
+                        {"wall_time_s", wall},
+                        {"radii", core::radii_to_json(sc)},
+                        {"queries", list}});
   }
 }
 
 void run_plan(const PlanArgs& a) {
   a.geojson.check_stdout(a.json);
   if (a.mission.given() && !a.queries.empty()) throw UsageError("--start/--goal and --queries exclude each other");
-  core::Scenario sc = core::load_scenario(a.scenario);
+  core::Scenario sc = read_scenario(a.scenario, a.input);
   // A mission on the command line replaces the file's start, goal and queries.
   if (a.mission.given()) {
     a.mission.apply(sc);
     sc.queries.clear();
   }
-  if (!a.queries.empty()) return run_queries(a, sc, queries_file(a.queries, sc));
+  const bool several = !a.queries.empty() || !sc.queries.empty();
+  if (several && !a.timeseries.empty()) throw UsageError("--timeseries samples one flight: it does not apply to several queries");
+  if (!a.queries.empty()) return run_queries(a, sc, queries_file(a.queries, sc, a.input));
   if (!sc.queries.empty()) return run_queries(a, sc, sc.queries);
   auto planner = core::make_planner(a.plan.method, a.plan.resolved());
   const core::PlanResult result = planner->plan(sc);
@@ -154,7 +166,11 @@ void run_plan(const PlanArgs& a) {
   }
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&result, "", ""}}, sc.name));
   a.geojson.write(sc, {&result});
-  if (!a.json.empty()) write_json(a.json, doc);
+  if (!a.timeseries.empty()) write_text(a.timeseries, flight_timeseries(sc, result, a.dt));
+  if (!a.json.empty()) {
+    doc["radii"] = core::radii_to_json(sc);
+    write_json(a.json, doc);
+  }
 }
 
 }  // namespace
@@ -170,7 +186,9 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("--svg", args->svg, "draw the scenario and trajectory to FILE");
   args->geojson.add_to(*cmd);
   args->mission.add_to(*cmd);
+  add_timeseries_options(*cmd, args->timeseries, args->dt);
   args->plan.add_to(*cmd);
+  args->input.add_to(*cmd);
   cmd->callback([args] { run_plan(*args); });
 }
 

@@ -23,12 +23,15 @@ struct VerifyArgs {
   std::size_t sequences = 0;
   MissionOverride mission;
   GeoJsonOutput geojson;
+  std::string timeseries;
+  double dt = 1.0;
   PlanOptionSet plan;
+  InputOptionSet input;
 };
 
 void run_verify(const VerifyArgs& a) {
   a.geojson.check_stdout(a.json);
-  core::Scenario sc = core::load_scenario(a.scenario);
+  core::Scenario sc = read_scenario(a.scenario, a.input);
   a.mission.apply(sc);
   const core::MethodParameters o = a.plan.resolved();
   const core::paper::SequenceSearchOptions search = core::paper::paper_search_options(o);
@@ -59,6 +62,7 @@ void run_verify(const VerifyArgs& a) {
   }
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&report.plan, "", ""}}, sc.name));
   a.geojson.write(sc, {&report.plan});
+  if (!a.timeseries.empty()) write_text(a.timeseries, flight_timeseries(sc, report.plan, a.dt));
   if (!a.json.empty()) write_json(a.json, doc);
 }
 
@@ -76,7 +80,9 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--sequences", args->sequences, "verify the best K evaluated sequences (default: all)");
   args->geojson.add_to(*cmd);
   args->mission.add_to(*cmd);
+  add_timeseries_options(*cmd, args->timeseries, args->dt);
   args->plan.add_to(*cmd);
+  args->input.add_to(*cmd);
   cmd->callback([args] { run_verify(*args); });
 }
 

@@ -33,6 +33,12 @@ void add_lonlat(nlohmann::json& out, const PlanResult& r, const GeodeticProjecti
 
 }  // namespace
 
+nlohmann::json radii_to_json(const Scenario& scenario) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Station& s : scenario.stations) out.push_back(s.radius);
+  return out;
+}
+
 nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
   using nlohmann::json;
   json out;

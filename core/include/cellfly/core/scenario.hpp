@@ -6,6 +6,7 @@
 
 #include "cellfly/core/energy_params.hpp"
 #include "cellfly/core/geodetic/geodetic_projection.hpp"
+#include "cellfly/core/link_budget.hpp"
 #include "cellfly/geometry/disk.hpp"
 
 namespace cellfly::core {
@@ -18,6 +19,9 @@ struct Station {
   std::string id;
   Vec2 position{0.0, 0.0};
   double radius = 0.0;
+  /// Index into Scenario::links of the budget this radius comes from; -1 when the file gave
+  /// the radius itself (then the SNR along a path is unknown).
+  int link = -1;
 
   [[nodiscard]] Disk disk() const { return {position, radius}; }
 };
@@ -47,6 +51,15 @@ struct Scenario {
   /// Set for a lon/lat scenario ("coordinates": "lonlat"): every point above is in its metres,
   /// and outputs map them back to [lon, lat].
   std::optional<GeodeticProjection> projection;
+  /// The distinct resolved link budgets of the stations (the scenario's "link", then each
+  /// station's own where it differs); Station::link indexes them.
+  std::vector<LinkBudget> links;
+
+  /// The budget behind station i's radius, or nullptr when the radius was given directly.
+  [[nodiscard]] const LinkBudget* link_of(std::size_t i) const {
+    const int k = stations[i].link;
+    return k < 0 ? nullptr : &links[static_cast<std::size_t>(k)];
+  }
 
   [[nodiscard]] std::vector<Disk> disks() const;
   [[nodiscard]] Disk disk(std::size_t i) const { return stations[i].disk(); }

@@ -12,6 +12,8 @@ nlohmann::json to_json(const Vec2& p);
 
 /// {"definition": PROJ string, "centre": [lon, lat]}
 nlohmann::json projection_to_json(const GeodeticProjection& projection);
+/// The stations' resolved coverage radii, in station order (m).
+nlohmann::json radii_to_json(const Scenario& scenario);
 
 /// The plan as the CLI's JSON object: feasible, reason, length, time, sequence, waypoints,
 /// handovers, iterations, sequences_evaluated, method, and the rest of the statistics. For a
