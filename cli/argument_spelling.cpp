@@ -33,7 +33,7 @@ void check_spelling(const CLI::App& app, int argc, const char* const* argv) {
   if (command == nullptr) {
     std::string known;
     for (const std::string& c : commands) known += (known.empty() ? "" : ", ") + c;
-    throw UsageError("unknown command \"" + first + "\"" + core::did_you_mean(first, commands) + " (commands: " +
+    throw UsageError("unknown command \"" + first + "\"" + core::did_you_mean_text(first, commands) + " (commands: " +
                      known + ")");
   }
   // Down nested commands ("campaign merge"): a word naming a subcommand of the current one.
@@ -57,7 +57,7 @@ void check_spelling(const CLI::App& app, int argc, const char* const* argv) {
     bool known = false;
     for (const std::string& o : options) known = known || o == name;
     if (known) continue;
-    throw UsageError("unknown option " + name + " for " + path + core::did_you_mean(name, options) + " (cellfly " +
+    throw UsageError("unknown option " + name + " for " + path + core::did_you_mean_text(name, options) + " (cellfly " +
                      path + " --help lists them)");
   }
 }

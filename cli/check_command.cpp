@@ -103,7 +103,6 @@ void run_check(const CheckArgs& a) {
   human << summary(c, sc, file.trajectory.waypoints.size());
   human << geodetic_summary(sc, file.trajectory.waypoints);
   nlohmann::json doc = verify::check_to_json(c, sc, a.trajectory);
-  doc["radii"] = core::radii_to_json(sc);
   if (const core::PlanStatus status = optimum_plan_status(c.optimum_status); status != core::PlanStatus::Planned) {
     const std::vector<core::Vec2>& w = file.trajectory.waypoints;
     const core::InfeasibilityDiagnosis d = core::diagnose_infeasible(sc, w.front(), w.back(), status);

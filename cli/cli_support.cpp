@@ -152,7 +152,7 @@ void add_timeseries_options(CLI::App& cmd, std::string& file, double& dt) {
   cmd.add_option("--timeseries", file,
                  "write the flight as CSV to FILE, sampled every --dt seconds at uav.speed: t, x, y, lon, lat, "
                  "serving_station, distance_m, snr_db, margin_db");
-  cmd.add_option("--dt", dt, "sampling step of --timeseries, seconds")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd.add_option("--dt", dt, "sampling step of --timeseries, seconds")->capture_default_str()->check(positive_number());
 }
 
 std::string flight_timeseries(const core::Scenario& sc, const core::PlanResult& plan, double dt) {

@@ -167,10 +167,7 @@ void run_plan(const PlanArgs& a) {
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&result, "", ""}}, sc.name));
   a.geojson.write(sc, {&result});
   if (!a.timeseries.empty()) write_text(a.timeseries, flight_timeseries(sc, result, a.dt));
-  if (!a.json.empty()) {
-    doc["radii"] = core::radii_to_json(sc);
-    write_json(a.json, doc);
-  }
+  if (!a.json.empty()) write_json(a.json, doc);
 }
 
 }  // namespace

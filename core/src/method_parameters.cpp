@@ -36,7 +36,7 @@ const ParameterSpec& spec_of(std::string_view name) {
   for (const ParameterSpec& p : all_parameters()) names.push_back(p.name);
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown method parameter \"" + std::string(name) + "\"" + did_you_mean(name, names) +
+  throw std::invalid_argument("unknown method parameter \"" + std::string(name) + "\"" + did_you_mean_text(name, names) +
                               " (known: " + known + ")");
 }
 
@@ -147,7 +147,7 @@ void ParameterSpec::check(const ParameterValue& value, std::string_view label) c
       for (const std::string& c : choices) {
         if (c == *word) return;
       }
-      fail("\"" + *word + "\"" + did_you_mean(*word, choices));
+      fail("\"" + *word + "\"" + did_you_mean_text(*word, choices));
       return;
     }
     case ParameterKind::Count: {

@@ -72,7 +72,7 @@ const MethodDescription& method_description(std::string_view name) {
   }
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown method \"" + std::string(name) + "\"" + did_you_mean(name, names) +
+  throw std::invalid_argument("unknown method \"" + std::string(name) + "\"" + did_you_mean_text(name, names) +
                               " (known: " + known + ")");
 }
 

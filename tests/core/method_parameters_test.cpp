@@ -39,8 +39,8 @@ TEST(NearestName, SuggestsOnlyPlausibleMisspellings) {
   EXPECT_EQ(nearest_name("max", keys), "max_speed");  // a prefix
   EXPECT_FALSE(nearest_name("altitude", keys).has_value());
   EXPECT_FALSE(nearest_name("radius", keys).has_value());  // the word itself is not a suggestion
-  EXPECT_EQ(did_you_mean("sped", keys), " (did you mean \"speed\"?)");
-  EXPECT_EQ(did_you_mean("zzz", keys), "");
+  EXPECT_EQ(did_you_mean_text("sped", keys), " (did you mean \"speed\"?)");
+  EXPECT_EQ(did_you_mean_text("zzz", keys), "");
 }
 
 TEST(MethodTable, EveryMethodHasAUniqueNameAndValidDefaults) {

@@ -3,6 +3,8 @@
 #include <optional>
 #include <vector>
 
+#include "cellfly/core/io/plan_json.hpp"
+
 namespace cellfly::verify {
 
 namespace {
@@ -31,6 +33,7 @@ nlohmann::json optional(const std::optional<T>& v) {
 nlohmann::json check_to_json(const TrajectoryCheck& c, const core::Scenario& sc, const std::string& trajectory) {
   nlohmann::json doc;
   doc["scenario"] = sc.name;
+  doc["radii"] = core::radii_to_json(sc);
   doc["trajectory"] = trajectory;
   doc["feasible"] = c.feasible;
   doc["length"] = c.length;

@@ -44,6 +44,7 @@ nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
   json out;
   out["scenario"] = scenario.name;
   out["method"] = r.method;
+  out["radii"] = radii_to_json(scenario);
   out["feasible"] = r.feasible();
   out["status"] = std::string(to_string(r.status));
   if (!r.feasible()) out["reason"] = std::string(to_string(r.status));
