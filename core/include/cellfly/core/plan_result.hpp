@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,23 @@ struct PlanStats {
   double wall_time_s = 0.0;
 };
 
+/// A maximal piece of the path outside the coverage, from where it leaves to where it returns.
+struct OutagePiece {
+  Vec2 from{0.0, 0.0};
+  Vec2 to{0.0, 0.0};
+  double length = 0.0;    ///< metres
+  double duration = 0.0;  ///< seconds at the UAV's cruise speed
+};
+
+/// The outage pieces of a planned path (outage_pieces.hpp) and the limits it was planned for.
+struct OutageReport {
+  std::vector<OutagePiece> pieces;
+  double max_duration = 0.0;    ///< the longest piece's duration, seconds
+  double total_duration = 0.0;  ///< all pieces together, seconds
+  std::optional<double> max_limit_s;
+  std::optional<double> total_limit_s;
+};
+
 /// One interface for every method's answer.
 struct PlanResult {
   PlanStatus status = PlanStatus::Planned;
@@ -54,6 +72,8 @@ struct PlanResult {
   std::vector<Vec2> waypoints;  ///< start, handover points, goal
   std::vector<Handover> handovers;
   PlanStats stats;
+  /// Set by the `outage` method: the path's pieces outside the coverage.
+  std::optional<OutageReport> outage;
 
   [[nodiscard]] bool feasible() const { return status == PlanStatus::Planned; }
 };

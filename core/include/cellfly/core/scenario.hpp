@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cellfly/core/energy_params.hpp"
+#include "cellfly/core/outage_limits.hpp"
 #include "cellfly/geometry/disk.hpp"
 
 namespace cellfly::core {
@@ -42,6 +43,8 @@ struct Scenario {
   /// Further start -> goal pairs on the same network (the file's optional "queries"), for
   /// Planner::plan_queries; plan() answers start -> goal only.
   std::vector<Query> queries;
+  /// Tolerated outage (the file's optional "outage"), for the `outage` method.
+  OutageLimits outage;
 
   [[nodiscard]] std::vector<Disk> disks() const;
   [[nodiscard]] Disk disk(std::size_t i) const { return stations[i].disk(); }
