@@ -13,6 +13,7 @@
 #include "cellfly/verify/check_trajectory.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "outage_flags.hpp"
 #include "trajectory_file.hpp"
 
 namespace cellfly::cli {
@@ -24,6 +25,7 @@ struct CheckArgs {
   std::string trajectory;
   std::string json;
   std::string svg;
+  OutageFlags outage;
 };
 
 nlohmann::json point(const core::Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
@@ -146,7 +148,8 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
 }
 
 void run_check(const CheckArgs& a) {
-  const core::Scenario sc = core::load_scenario(a.scenario);
+  core::Scenario sc = core::load_scenario(a.scenario);
+  a.outage.apply_limits(sc);
   const TrajectoryFile file = load_trajectory(a.trajectory, sc);
   for (const std::string& w : file.warnings) std::cerr << "cellfly: warning: " << w << '\n';
   const verify::PreparedNetwork network(sc);
@@ -154,6 +157,10 @@ void run_check(const CheckArgs& a) {
   for (const std::string& w : c.warnings) std::cerr << "cellfly: warning: " << a.trajectory << ": " << w << '\n';
   std::ostream& human = a.json == "-" ? std::cerr : std::cout;
   human << summary(c, sc, file.trajectory.waypoints.size());
+  // With outage limits (the scenario's or the flags'): the pieces outside the coverage and
+  // whether they meet them.
+  const core::PlanResult outages = outage_check(sc, file.trajectory.waypoints);
+  if (sc.outage.any()) human << outage_summary(outages);
   if (!a.svg.empty()) {
     core::PlanResult path;
     path.method = "trajectory";
@@ -175,7 +182,16 @@ void run_check(const CheckArgs& a) {
     for (const verify::UncoveredStretch& s : c.uncovered) highlights.push_back(s.points);
     write_text(a.svg, core::plan_svg(sc, drawings, sc.name, highlights));
   }
-  if (!a.json.empty()) write_json(a.json, to_json(c, sc, a.trajectory));
+  if (!a.json.empty()) {
+    nlohmann::json doc = to_json(c, sc, a.trajectory);
+    if (sc.outage.any()) {
+      const nlohmann::json o = core::plan_to_json(outages, sc);
+      for (const char* key : {"outages", "outage_max_duration", "outage_total_duration", "outage_limits", "outage_limits_met"}) {
+        doc[key] = o[key];
+      }
+    }
+    write_json(a.json, doc);
+  }
 }
 
 }  // namespace
@@ -192,6 +208,7 @@ void add_check_command(CLI::App& app) {
       ->required();
   cmd->add_option("--json", args->json, "write the check as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario, the trajectory (uncovered stretches highlighted) and the optimum");
+  args->outage.add_to(*cmd);
   cmd->callback([args] { run_check(*args); });
 }
 

@@ -10,6 +10,7 @@
 #include "cellfly/core/scenario_json.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "outage_flags.hpp"
 
 namespace cellfly::cli {
 
@@ -21,6 +22,7 @@ struct PlanArgs {
   std::string json;
   std::string svg;
   PlanOptionSet plan;
+  OutageFlags outage;
 };
 
 std::string point_text(const core::Vec2& p) {
@@ -73,15 +75,16 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
   }
 }
 
-void run_plan(const PlanArgs& a) {
-  const core::Scenario sc = core::load_scenario(a.scenario);
+void run_plan(PlanArgs& a) {
+  core::Scenario sc = core::load_scenario(a.scenario);
+  a.outage.apply(sc, a.plan);
   if (!a.queries.empty()) return run_queries(a, sc, core::load_queries(a.queries));
   if (!sc.queries.empty()) return run_queries(a, sc, sc.queries);
   auto planner = core::make_planner(a.plan.method, a.plan.resolved());
   const core::PlanResult result = planner->plan(sc);
   // With the JSON on stdout the summary goes to stderr, so stdout is exactly one object.
   std::ostream& human = a.json == "-" ? std::cerr : std::cout;
-  human << plan_summary(result, sc);
+  human << plan_summary(result, sc) << outage_summary(result);
   if (!a.svg.empty()) write_text(a.svg, core::plan_svg(sc, {{&result, "", ""}}, sc.name));
   if (!a.json.empty()) write_json(a.json, core::plan_to_json(result, sc));
 }
@@ -98,6 +101,7 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "write the result as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario and trajectory to FILE");
   args->plan.add_to(*cmd);
+  args->outage.add_to(*cmd);
   cmd->callback([args] { run_plan(*args); });
 }
 

@@ -156,6 +156,21 @@ void read_uav(const json& doc, const Reader& r, UavParams& uav) {
   }
 }
 
+// "outage": {"max_duration_s": .., "total_duration_s": ..}, seconds >= 0 (docs/outage.md).
+void read_outage(const json& doc, const Reader& r, OutageLimits& outage) {
+  if (!doc.contains("outage")) return;
+  const json& o = r.object(doc["outage"], "outage");
+  for (const auto& [key, value] : o.items()) {
+    std::optional<double>* field = key == "max_duration_s"     ? &outage.max_duration_s
+                                   : key == "total_duration_s" ? &outage.total_duration_s
+                                                               : nullptr;
+    if (field == nullptr) r.fail("unknown key outage." + key + " (known: max_duration_s, total_duration_s)");
+    const double x = r.bounded(value, "outage." + key, kMaxCoordinate);
+    if (x < 0.0) r.fail("outage." + key + " must be >= 0 seconds, got " + format(x));
+    *field = x;
+  }
+}
+
 Station read_station(const json& s, std::size_t i, const json* radii, std::optional<double> common,
                      const Reader& r) {
   const std::string where = "stations[" + std::to_string(i) + "]";
@@ -343,6 +358,7 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source) {
   sc.goal = r.point(doc["goal"], "goal");
   if (doc.contains("queries")) sc.queries = read_queries(doc["queries"], "queries", r);
   read_uav(doc, r, sc.uav);
+  read_outage(doc, r, sc.outage);
   check_precision(sc, r);
   return sc;
 }
@@ -391,6 +407,8 @@ std::string scenario_to_json(const Scenario& sc) {
                 {"U_tip", e.tip_speed},        {"v0", e.mean_induced_velocity},
                 {"d0", e.fuselage_drag_ratio}, {"rho", e.air_density},
                 {"s", e.rotor_solidity},       {"A", e.rotor_disc_area}};
+  if (sc.outage.max_duration_s) doc["outage"]["max_duration_s"] = *sc.outage.max_duration_s;
+  if (sc.outage.total_duration_s) doc["outage"]["total_duration_s"] = *sc.outage.total_duration_s;
   return doc.dump(2, ' ', false, json::error_handler_t::replace);
 }
 

@@ -1,8 +1,29 @@
 #include "cellfly/core/io/plan_json.hpp"
 
+#include "cellfly/core/outage_pieces.hpp"
+
 namespace cellfly::core {
 
 nlohmann::json to_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
+
+namespace {
+
+// The outage method's fields (docs/outage.md): every piece outside the coverage and the limits.
+void add_outage_json(nlohmann::json& out, const OutageReport& o, bool feasible) {
+  using nlohmann::json;
+  json pieces = json::array();
+  for (const OutagePiece& p : o.pieces) {
+    pieces.push_back({{"from", to_json(p.from)}, {"to", to_json(p.to)}, {"length", p.length}, {"duration", p.duration}});
+  }
+  out["outages"] = pieces;
+  out["outage_max_duration"] = feasible ? json(o.max_duration) : json(nullptr);
+  out["outage_total_duration"] = feasible ? json(o.total_duration) : json(nullptr);
+  out["outage_limits"] = {{"max_duration_s", o.max_limit_s ? json(*o.max_limit_s) : json(nullptr)},
+                          {"total_duration_s", o.total_limit_s ? json(*o.total_limit_s) : json(nullptr)}};
+  out["outage_limits_met"] = feasible ? json(meets_limits(o)) : json(nullptr);
+}
+
+}  // namespace
 
 nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
   using nlohmann::json;
@@ -39,6 +60,7 @@ nlohmann::json plan_to_json(const PlanResult& r, const Scenario& scenario) {
   out["sequences_pruned"] = r.stats.sequences_pruned;
   out["fallbacks"] = r.stats.fallbacks;
   out["wall_time_s"] = r.stats.wall_time_s;
+  if (r.outage) add_outage_json(out, *r.outage, r.feasible());
   return out;
 }
 

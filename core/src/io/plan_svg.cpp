@@ -54,6 +54,13 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
     const std::string colour = plans[i].colour.empty() ? kPalette[i % kPalette.size()] : plans[i].colour;
     if (r.feasible() && r.waypoints.size() >= 2) {
       svg.polyline(r.waypoints, "stroke=\"" + colour + "\" stroke-width=\"2.5\" stroke-linejoin=\"round\"");
+      // Pieces outside the coverage (the outage method): dashed.
+      if (r.outage) {
+        for (const OutagePiece& piece : r.outage->pieces) {
+          svg.polyline({piece.from, piece.to}, "stroke=\"white\" stroke-width=\"3.5\"");
+          svg.polyline({piece.from, piece.to}, "stroke=\"" + colour + "\" stroke-width=\"2.5\" stroke-dasharray=\"7 5\"");
+        }
+      }
       for (const Handover& h : r.handovers) {
         const bool turning = h.kind == HandoverKind::Turning;
         svg.dot(h.point, 4.5,

@@ -6,7 +6,7 @@
 
 namespace cellfly::core::outage {
 
-/// The dual lower bound of docs/math.md section "Outage dual bound" for any y_1..y_M, one
+/// The dual lower bound of docs/math.md section 9 "Outage-tolerant paths" for any y_1..y_M, one
 /// vector per leg (M = 2N - 1), evaluated with directed rounding (interval arithmetic under
 /// upward rounding): no path of the problem is shorter. Valid for every finite y, also when
 /// the goal is outside the last disk. -inf for non-finite input.

@@ -16,7 +16,7 @@ struct OutageLengths {
   [[nodiscard]] bool zero() const { return reach() == 0.0; }
 };
 
-/// The per-sequence problem of docs/math.md section "Outage-tolerant paths" for disks
+/// The per-sequence problem PO(B) of docs/math.md section 9 "Outage-tolerant paths", disks
 /// D_1..D_N: points x_0 = start, x_{2k-1} = u_k in D_k and x_{2k} = v_k in D_{k+1}
 /// (k = 1..N-1), x_{2N-1} = goal; minimise sum |x_j - x_{j-1}| subject to every outage leg
 /// |v_k - u_k| <= max_piece and sum_k |v_k - u_k| <= total. Point i lies in disk i / 2; leg j
