@@ -137,7 +137,7 @@ TEST(OutagePlanner, BranchAndBoundEqualsEnumeration) {
   int feasible = 0;
   for (int trial = 0; trial < 25; ++trial) {
     const Scenario sc = random_scenario(rng, 6);
-    double previous = std::numeric_limits<double>::infinity();
+    double previous[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     for (double seconds : {0.0, 0.2, 0.5, 1.0}) {
       for (bool total : {false, true}) {
         Scenario limited = sc;
@@ -152,9 +152,18 @@ TEST(OutagePlanner, BranchAndBoundEqualsEnumeration) {
         ++feasible;
         EXPECT_NEAR(r.best.length, expected, 1e-9 * expected) << "trial " << trial << " T " << seconds;
         EXPECT_LE(std::min(r.pruned_bound, r.best.lower_bound), r.best.length);
-        if (!total) {
-          EXPECT_LE(r.best.length, previous * (1.0 + 1e-9)) << "monotone in T_max";
-          previous = r.best.length;
+        // The optimum never grows with the limit, T_max or T_tot; and a total limit is at
+        // least as strict as the same maximum limit.
+        EXPECT_LE(r.best.length, previous[total] * (1.0 + 1e-9)) << (total ? "monotone in T_tot" : "monotone in T_max");
+        previous[total] = r.best.length;
+        if (total) {
+          Scenario as_max = sc;
+          as_max.outage.max_duration_s = seconds;
+          OutageSearchOptions m;
+          m.limits = outage_lengths(as_max);
+          const OutageSearchResult rm = search_outage_sequences(as_max, m);
+          ASSERT_TRUE(rm.found);
+          EXPECT_LE(rm.best.length, r.best.length * (1.0 + 1e-9)) << "trial " << trial << " T " << seconds;
         }
       }
     }
