@@ -20,6 +20,7 @@
 #include "geodetic_summary.hpp"
 #include "geojson_output.hpp"
 #include "mission_override.hpp"
+#include "outage_flags.hpp"
 #include "trajectory_file.hpp"
 
 namespace cellfly::cli {
@@ -34,6 +35,7 @@ struct CheckArgs {
   MissionOverride mission;
   GeoJsonOutput geojson;
   InputOptionSet input;
+  OutageFlags outage;
 };
 
 std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, std::size_t waypoints) {
@@ -92,6 +94,7 @@ void run_check(const CheckArgs& a) {
   a.geojson.check_stdout(a.json);
   core::Scenario sc = read_scenario(a.scenario, a.input);
   a.mission.apply(sc);
+  a.outage.apply_limits(sc);
   core::InputWarnings warnings = a.input.warnings();
   TrajectoryFile file = load_trajectory(a.trajectory, sc, warnings);
   print_warnings(warnings);
@@ -125,6 +128,10 @@ void run_check(const CheckArgs& a) {
   std::vector<const core::PlanResult*> paths{&path};
   if (c.optimum) paths.push_back(&optimum);
   a.geojson.write(sc, paths);
+  // With outage limits (the scenario's or the flags'): the pieces outside the coverage and
+  // whether they meet them.
+  const core::PlanResult outages = outage_check(sc, file.trajectory.waypoints);
+  if (sc.outage.any()) human << outage_summary(outages);
   if (!a.svg.empty()) {
     std::ostringstream label;
     label << std::fixed << std::setprecision(1) << "trajectory: " << c.length << " m";
@@ -134,6 +141,12 @@ void run_check(const CheckArgs& a) {
     std::vector<std::vector<core::Vec2>> highlights;
     for (const verify::UncoveredStretch& s : c.uncovered) highlights.push_back(s.points);
     write_text(a.svg, core::plan_svg(sc, drawings, sc.name, highlights));
+  }
+  if (sc.outage.any()) {
+    const nlohmann::json o = core::plan_to_json(outages, sc);
+    for (const char* key : {"outages", "outage_max_duration", "outage_total_duration", "outage_limits", "outage_limits_met"}) {
+      doc[key] = o[key];
+    }
   }
   if (!a.json.empty()) write_json(a.json, doc);
 }
@@ -155,6 +168,7 @@ void add_check_command(CLI::App& app) {
   args->geojson.add_to(*cmd);
   args->mission.add_to(*cmd);
   args->input.add_to(*cmd);
+  args->outage.add_to(*cmd);
   cmd->callback([args] { run_check(*args); });
 }
 

@@ -18,6 +18,7 @@
 #include "geodetic_summary.hpp"
 #include "geojson_output.hpp"
 #include "mission_override.hpp"
+#include "outage_flags.hpp"
 
 namespace cellfly::cli {
 
@@ -34,6 +35,7 @@ struct PlanArgs {
   double dt = 1.0;
   PlanOptionSet plan;
   InputOptionSet input;
+  OutageFlags outage;
 };
 
 // In the scenario's coordinates.
@@ -139,7 +141,7 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
   }
 }
 
-void run_plan(const PlanArgs& a) {
+void run_plan(PlanArgs& a) {
   a.geojson.check_stdout(a.json);
   if (a.mission.given() && !a.queries.empty()) throw UsageError("--start/--goal and --queries exclude each other");
   core::Scenario sc = read_scenario(a.scenario, a.input);

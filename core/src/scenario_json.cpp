@@ -56,7 +56,7 @@ using std::literals::string_view_literals::operator""sv;
 // The keys of each object of the format (docs/cli.md "Scenario files"), and spellings users
 // write for them that edit distance alone would not suggest.
 constexpr std::array kTopKeys{"name"sv,  "description"sv, "stations"sv, "radius"sv, "radii"sv,
-                              "link"sv,  "start"sv,       "goal"sv,     "queries"sv, "uav"sv, "coordinates"sv};
+                              "link"sv,  "start"sv,       "goal"sv,     "queries"sv, "uav"sv, "coordinates"sv, "outage"sv};
 constexpr std::array kTopAliases{std::pair{"r"sv, "radius"sv}, std::pair{"range"sv, "radius"sv},
                                  std::pair{"gbs"sv, "stations"sv}, std::pair{"source"sv, "start"sv},
                                  std::pair{"destination"sv, "goal"sv}, std::pair{"target"sv, "goal"sv}};
@@ -287,6 +287,21 @@ void read_uav(const json& doc, const Reader& r, UavParams& uav) {
 
 Station read_station(const json& s, std::size_t i, const json* radii, const SharedRadius& common,
                      LinkTable& links, const Reader& r) {
+// "outage": {"max_duration_s": .., "total_duration_s": ..}, seconds >= 0 (docs/outage.md).
+void read_outage(const json& doc, const Reader& r, OutageLimits& outage) {
+  if (!doc.contains("outage")) return;
+  const json& o = r.object(doc["outage"], "outage");
+  for (const auto& [key, value] : o.items()) {
+    std::optional<double>* field = key == "max_duration_s"     ? &outage.max_duration_s
+                                   : key == "total_duration_s" ? &outage.total_duration_s
+                                                               : nullptr;
+    if (field == nullptr) r.fail("unknown key outage." + key + " (known: max_duration_s, total_duration_s)");
+    const double x = r.bounded(value, "outage." + key, kMaxCoordinate);
+    if (x < 0.0) r.fail("outage." + key + " must be >= 0 seconds, got " + format(x));
+    *field = x;
+  }
+}
+
   const std::string where = "stations[" + std::to_string(i) + "]";
   Station st;
   st.id = "g";
@@ -503,6 +518,7 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source, I
   if (doc.contains("queries")) sc.queries = read_queries(doc["queries"], "queries", r);
   if (lonlat) project_lonlat_scenario(sc, source);
   read_uav(doc, r, sc.uav);
+  read_outage(doc, r, sc.outage);
   check_precision(sc, r);
   return sc;
 }
@@ -572,6 +588,8 @@ std::string scenario_to_json(const Scenario& sc) {
                 {"U_tip", e.tip_speed},        {"v0", e.mean_induced_velocity},
                 {"d0", e.fuselage_drag_ratio}, {"rho", e.air_density},
                 {"s", e.rotor_solidity},       {"A", e.rotor_disc_area}};
+  if (sc.outage.max_duration_s) doc["outage"]["max_duration_s"] = *sc.outage.max_duration_s;
+  if (sc.outage.total_duration_s) doc["outage"]["total_duration_s"] = *sc.outage.total_duration_s;
   return doc.dump(2, ' ', false, json::error_handler_t::replace);
 }
 

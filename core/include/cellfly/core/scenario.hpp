@@ -7,6 +7,7 @@
 #include "cellfly/core/energy_params.hpp"
 #include "cellfly/core/geodetic/geodetic_projection.hpp"
 #include "cellfly/core/link_budget.hpp"
+#include "cellfly/core/outage_limits.hpp"
 #include "cellfly/geometry/disk.hpp"
 
 namespace cellfly::core {
@@ -60,6 +61,8 @@ struct Scenario {
     const int k = stations[i].link;
     return k < 0 ? nullptr : &links[static_cast<std::size_t>(k)];
   }
+  /// Tolerated outage (the file's optional "outage"), for the `outage` method.
+  OutageLimits outage;
 
   [[nodiscard]] std::vector<Disk> disks() const;
   [[nodiscard]] Disk disk(std::size_t i) const { return stations[i].disk(); }
