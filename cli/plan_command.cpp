@@ -145,6 +145,7 @@ void run_plan(PlanArgs& a) {
   a.geojson.check_stdout(a.json);
   if (a.mission.given() && !a.queries.empty()) throw UsageError("--start/--goal and --queries exclude each other");
   core::Scenario sc = read_scenario(a.scenario, a.input);
+  a.outage.apply(sc, a.plan);
   // A mission on the command line replaces the file's start, goal and queries.
   if (a.mission.given()) {
     a.mission.apply(sc);
@@ -158,7 +159,7 @@ void run_plan(PlanArgs& a) {
   const core::PlanResult result = planner->plan(sc);
   // With the JSON on stdout the summary goes to stderr, so stdout is exactly one object.
   std::ostream& human = a.json == "-" || a.geojson.on_stdout() ? std::cerr : std::cout;
-  human << plan_summary(result, sc);
+  human << plan_summary(result, sc) << outage_summary(result);
   if (result.feasible()) human << geodetic_summary(sc, result.waypoints);
   nlohmann::json doc = core::plan_to_json(result, sc);
   if (!result.feasible()) {
@@ -188,6 +189,7 @@ void add_plan_command(CLI::App& app) {
   add_timeseries_options(*cmd, args->timeseries, args->dt);
   args->plan.add_to(*cmd);
   args->input.add_to(*cmd);
+  args->outage.add_to(*cmd);
   cmd->callback([args] { run_plan(*args); });
 }
 

@@ -285,8 +285,6 @@ void read_uav(const json& doc, const Reader& r, UavParams& uav) {
   }
 }
 
-Station read_station(const json& s, std::size_t i, const json* radii, const SharedRadius& common,
-                     LinkTable& links, const Reader& r) {
 // "outage": {"max_duration_s": .., "total_duration_s": ..}, seconds >= 0 (docs/outage.md).
 void read_outage(const json& doc, const Reader& r, OutageLimits& outage) {
   if (!doc.contains("outage")) return;
@@ -302,6 +300,8 @@ void read_outage(const json& doc, const Reader& r, OutageLimits& outage) {
   }
 }
 
+Station read_station(const json& s, std::size_t i, const json* radii, const SharedRadius& common,
+                     LinkTable& links, const Reader& r) {
   const std::string where = "stations[" + std::to_string(i) + "]";
   Station st;
   st.id = "g";
