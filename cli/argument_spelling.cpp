@@ -33,8 +33,8 @@ void check_spelling(const CLI::App& app, int argc, const char* const* argv) {
   if (command == nullptr) {
     std::string known;
     for (const std::string& c : commands) known += (known.empty() ? "" : ", ") + c;
-    throw UsageError("unknown command \"" + first + "\"" + core::did_you_mean_text(first, commands) + " (commands: " +
-                     known + ")");
+    throw UsageError("unknown command \"" + first + "\"" + core::did_you_mean_text(first, commands) +
+                     " (commands: " + known + ")");
   }
   // Down nested commands ("campaign merge"): a word naming a subcommand of the current one.
   std::vector<std::string> options = long_option_names(*command);

@@ -153,8 +153,9 @@ void run_campaign_command(const CampaignArgs& a) {
 
   const unsigned threads = a.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : a.threads;
   std::cerr << "campaign: " << config.total_instances() << " instances (" << config.instances << " per L) x "
-            << config.methods.size() << (config.methods.size() == 1 ? " method" : " methods") << ", seed " << config.seed << ", shard " << verify::to_string(shard)
-            << ", " << threads << (threads == 1 ? " thread" : " threads") << " -> " << out.string() << '\n';
+            << config.methods.size() << (config.methods.size() == 1 ? " method" : " methods") << ", seed "
+            << config.seed << ", shard " << verify::to_string(shard) << ", " << threads
+            << (threads == 1 ? " thread" : " threads") << " -> " << out.string() << '\n';
 
   const bool terminal = !a.no_progress && ::isatty(STDERR_FILENO) == 1;
   verify::ProgressMeter meter(std::cerr, terminal);
@@ -210,19 +211,22 @@ void add_campaign_command(CLI::App& app) {
   auto merge = std::make_shared<MergeArgs>();
   CLI::App* cmd = app.add_subcommand("campaign", "run every method on seeded random instances: CSV rows and a summary");
   cmd->require_subcommand(0, 1);
-  cmd->add_option("--config", args->config_file, "campaign JSON (the keys of DIR/campaign.json); options below override");
+  cmd->add_option("--config", args->config_file,
+                  "campaign JSON (the keys of DIR/campaign.json); options below override");
   args->o_instances = cmd->add_option("--instances", args->instances, "instances per station count (default 20)")
                           ->check(positive_number());
   args->o_stations = cmd->add_option("--stations", args->stations, "station counts L1,L2,... (default 10,20)")
                          ->delimiter(',')
                          ->check(positive_number());
-  args->o_layout = cmd->add_option("--layout", args->layout, "uniform (default) or hex")
-                       ->check(CLI::IsMember({"uniform", "hex"}));
-  args->o_radius = cmd->add_option("--radius", args->radius, "coverage radius, m (default 500)")->check(positive_number());
+  args->o_layout =
+      cmd->add_option("--layout", args->layout, "uniform (default) or hex")->check(CLI::IsMember({"uniform", "hex"}));
+  args->o_radius =
+      cmd->add_option("--radius", args->radius, "coverage radius, m (default 500)")->check(positive_number());
   args->o_seed = cmd->add_option("--seed", args->seed, "campaign seed (default 1)");
   std::string known;
   for (const std::string& n : verify::MethodRunners::standard({}).names()) known += (known.empty() ? "" : ", ") + n;
-  args->o_methods = cmd->add_option("--methods", args->methods, "methods to run, comma separated (default paper; known: " + known + ")")
+  args->o_methods = cmd->add_option("--methods", args->methods,
+                                    "methods to run, comma separated (default paper; known: " + known + ")")
                         ->delimiter(',');
   cmd->add_option("--threads", args->threads, "worker threads; 0: one per core")->capture_default_str();
   args->o_shard = cmd->add_option("--shard", args->shard, "run the slice i/n: instances with index % n == i");

@@ -42,17 +42,17 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
   std::ostringstream os;
   os << std::setprecision(9);
   os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
-     << core::radius_text(sc) << ")   trajectory: "
-     << waypoints << " waypoints\n";
+     << core::radius_text(sc) << ")   trajectory: " << waypoints << " waypoints\n";
   os << "feasible (exact): " << (c.feasible ? "yes" : "no") << "   length: " << c.length << " m (proved in ["
-     << std::setprecision(17) << c.length_bounds[0] << ", " << c.length_bounds[1] << "])\n" << std::setprecision(9);
+     << std::setprecision(17) << c.length_bounds[0] << ", " << c.length_bounds[1] << "])\n"
+     << std::setprecision(9);
   if (!c.feasible) {
-    os << "uncovered: " << c.uncovered.size() << " stretches, " << c.uncovered_length << " m (approximate); first leaves at ("
-       << c.first_uncovered->x() << ", " << c.first_uncovered->y() << "); at most " << c.max_violation_m
-       << " m from the coverage (proved)\n";
+    os << "uncovered: " << c.uncovered.size() << " stretches, " << c.uncovered_length
+       << " m (approximate); first leaves at (" << c.first_uncovered->x() << ", " << c.first_uncovered->y()
+       << "); at most " << c.max_violation_m << " m from the coverage (proved)\n";
   }
-  os << "min margin: " << c.min_margin_m << " m (approximate)   legs: " << c.legs.size() << "   handovers: " << c.handovers.size()
-     << "\n";
+  os << "min margin: " << c.min_margin_m << " m (approximate)   legs: " << c.legs.size()
+     << "   handovers: " << c.handovers.size() << "\n";
   if (c.optimum) {
     os << "optimum (global): " << c.optimum->length << " m   gap: ";
     if (c.gap) {
@@ -61,8 +61,9 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
       os << "- (zero-length optimum)\n";
     }
     if (c.optimum->proved) {
-      os << "optimum proved: no path in the coverage is shorter than " << std::setprecision(17) << *c.optimum->lower_bound
-         << " m, its path is covered (exact) and at most " << c.optimum->upper_bound << " m long\n"
+      os << "optimum proved: no path in the coverage is shorter than " << std::setprecision(17)
+         << *c.optimum->lower_bound << " m, its path is covered (exact) and at most " << c.optimum->upper_bound
+         << " m long\n"
          << std::setprecision(9);
     } else if (c.optimum->lower_bound) {
       os << "optimum not proved: lower bound " << *c.optimum->lower_bound << " m over all sequences\n";
@@ -73,8 +74,8 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
     os << "optimum: none (" << c.optimum_status << ")\n";
   }
   if (c.sequence_optimum) {
-    os << "optimum for the given sequence: " << c.sequence_optimum->length << " m (proved >= " << c.sequence_optimum->lower_bound
-       << ")\n";
+    os << "optimum for the given sequence: " << c.sequence_optimum->length
+       << " m (proved >= " << c.sequence_optimum->lower_bound << ")\n";
   }
   if (c.max_speed) os << "duration: " << *c.duration_s << " s   max speed: " << *c.max_speed << " m/s\n";
   os << "wall time: " << std::fixed << std::setprecision(3) << c.wall_time_s * 1e3 << " ms\n";
@@ -83,8 +84,8 @@ std::string summary(const verify::TrajectoryCheck& c, const core::Scenario& sc, 
 
 // The status of the optimum's search (check_trajectory's optimum_status) as a PlanStatus.
 core::PlanStatus optimum_plan_status(const std::string& status) {
-  for (const core::PlanStatus s : {core::PlanStatus::StartUncovered, core::PlanStatus::GoalUncovered,
-                                   core::PlanStatus::Disconnected}) {
+  for (const core::PlanStatus s :
+       {core::PlanStatus::StartUncovered, core::PlanStatus::GoalUncovered, core::PlanStatus::Disconnected}) {
     if (status == core::to_string(s)) return s;
   }
   return core::PlanStatus::Planned;
@@ -117,7 +118,8 @@ void run_check(const CheckArgs& a) {
   path.length = c.length;
   path.time = c.duration_s ? *c.duration_s : c.length / sc.uav.speed;
   path.waypoints = file.trajectory.waypoints;
-  for (const verify::HandoverPoint& h : c.handovers) path.handovers.push_back({h.point, h.from, h.to, core::HandoverKind::NonTurning});
+  for (const verify::HandoverPoint& h : c.handovers)
+    path.handovers.push_back({h.point, h.from, h.to, core::HandoverKind::NonTurning});
   core::PlanResult optimum;
   if (c.optimum) {
     optimum.method = "global";
@@ -144,7 +146,8 @@ void run_check(const CheckArgs& a) {
   }
   if (sc.outage.any()) {
     const nlohmann::json o = core::plan_to_json(outages, sc);
-    for (const char* key : {"outages", "outage_max_duration", "outage_total_duration", "outage_limits", "outage_limits_met"}) {
+    for (const char* key :
+         {"outages", "outage_max_duration", "outage_total_duration", "outage_limits", "outage_limits_met"}) {
       doc[key] = o[key];
     }
   }
@@ -156,15 +159,17 @@ void run_check(const CheckArgs& a) {
 void add_check_command(CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "check", "check a given trajectory: exact coverage, rigorous length, uncovered stretches, serving stations, "
-               "and its gap to the exact optimum");
+      "check",
+      "check a given trajectory: exact coverage, rigorous length, uncovered stretches, serving stations, "
+      "and its gap to the exact optimum");
   cmd->add_option("scenario", args->scenario, "scenario JSON file")->required();
   cmd->add_option("trajectory", args->trajectory,
                   "trajectory file: JSON {\"waypoints\": [[x, y], ...], \"sequence\": [ids], \"times\": [s]} or CSV "
                   "with a header x,y[,t]")
       ->required();
   cmd->add_option("--json", args->json, "write the check as JSON to FILE, or - for stdout");
-  cmd->add_option("--svg", args->svg, "draw the scenario, the trajectory (uncovered stretches highlighted) and the optimum");
+  cmd->add_option("--svg", args->svg,
+                  "draw the scenario, the trajectory (uncovered stretches highlighted) and the optimum");
   args->geojson.add_to(*cmd);
   args->mission.add_to(*cmd);
   args->input.add_to(*cmd);

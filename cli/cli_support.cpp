@@ -51,7 +51,8 @@ void write_json(const std::string& target, const nlohmann::json& doc) {
 void ensure_folder(const std::filesystem::path& dir) {
   std::error_code ec;
   if (dir.empty() || std::filesystem::exists(dir, ec) || ec) return;
-  if (std::filesystem::create_directories(dir, ec) && !ec) std::cerr << "cellfly: created folder " << dir.string() << '\n';
+  if (std::filesystem::create_directories(dir, ec) && !ec)
+    std::cerr << "cellfly: created folder " << dir.string() << '\n';
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -62,11 +63,13 @@ void write_text(const std::string& path, const std::string& text) {
 void PlanOptionSet::add_to(CLI::App& cmd) {
   std::string names;
   for (const core::MethodDescription& m : core::method_descriptions()) names += (names.empty() ? "" : ", ") + m.name;
-  cmd.add_option("--method", method, "planning method: " + names + " (cellfly methods lists them)")->capture_default_str();
+  cmd.add_option("--method", method, "planning method: " + names + " (cellfly methods lists them)")
+      ->capture_default_str();
   for (const core::MethodDescription& m : core::method_descriptions()) {
     for (const core::ParameterSpec& p : m.parameters) {
       // A parameter shared with an earlier method has its flag in that method's group.
-      const bool shared = std::any_of(flags_.begin(), flags_.end(), [&](const Flag& f) { return f.spec->name == p.name; });
+      const bool shared =
+          std::any_of(flags_.begin(), flags_.end(), [&](const Flag& f) { return f.spec->name == p.name; });
       if (shared) continue;
       Flag& f = flags_.emplace_back();
       f.spec = &p;
@@ -111,9 +114,10 @@ core::MethodParameters PlanOptionSet::resolved() const {
 
 void InputOptionSet::add_to(CLI::App& cmd) {
   cmd.add_flag("--strict", strict, "treat unknown keys in the input files as errors (exit 2) instead of warnings");
-  cmd.add_option("--margin-db", margin_db,
-                 "keep this SNR margin (dB) inside every station's threshold: the radii shrink (overrides link.margin_db; "
-                 "needs link budgets)")
+  cmd.add_option(
+         "--margin-db", margin_db,
+         "keep this SNR margin (dB) inside every station's threshold: the radii shrink (overrides link.margin_db; "
+         "needs link budgets)")
       ->check(CLI::Range(0.0, 1000.0));
 }
 
@@ -171,8 +175,8 @@ std::string plan_summary(const core::PlanResult& r, const core::Scenario& sc) {
   }
   int turning = 0;
   for (const core::Handover& h : r.handovers) turning += h.kind == core::HandoverKind::Turning ? 1 : 0;
-  os << "feasible: yes   length: " << r.length << " m   time: " << r.time << " s at " << sc.uav.speed
-     << " m/s (" << r.length / sc.uav.max_speed << " s at Vmax " << sc.uav.max_speed << " m/s)\n";
+  os << "feasible: yes   length: " << r.length << " m   time: " << r.time << " s at " << sc.uav.speed << " m/s ("
+     << r.length / sc.uav.max_speed << " s at Vmax " << sc.uav.max_speed << " m/s)\n";
   os << "sequence: ";
   for (std::size_t i = 0; i < r.sequence.size(); ++i) {
     os << (i ? " -> " : "") << sc.stations[static_cast<std::size_t>(r.sequence[i])].id;

@@ -70,8 +70,8 @@ class PlanOptionSet {
   struct Flag {
     const core::ParameterSpec* spec = nullptr;
     CLI::Option* option = nullptr;
-    std::string text;     // the value given
-    bool negated = false; // a switch that is on by default, given as --no-...
+    std::string text;      // the value given
+    bool negated = false;  // a switch that is on by default, given as --no-...
     bool set = false;
   };
   std::deque<Flag> flags_;  // CLI11 keeps pointers to text and set

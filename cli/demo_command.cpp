@@ -19,7 +19,8 @@ struct DemoArgs {
 };
 
 void run_demo(const DemoArgs& a) {
-  const std::filesystem::path file = a.scenario.empty() ? scenarios_dir() / "default.json" : std::filesystem::path(a.scenario);
+  const std::filesystem::path file =
+      a.scenario.empty() ? scenarios_dir() / "default.json" : std::filesystem::path(a.scenario);
   const core::Scenario sc = read_scenario(file.string());
   const core::PlanResult paper = core::make_planner("paper")->plan(sc);
   // The paper's Fig. 7-8 comparison: Method I commits to one sequence by centre distances.
@@ -31,8 +32,7 @@ void run_demo(const DemoArgs& a) {
   }
   const std::filesystem::path out(a.out);
   write_json((out / "plan.json").string(), core::plan_to_json(paper, sc));
-  write_text((out / "plan.svg").string(),
-             core::plan_svg(sc, {{&paper, "", ""}, {&method1, "", "#7f7f7f"}}, sc.name));
+  write_text((out / "plan.svg").string(), core::plan_svg(sc, {{&paper, "", ""}, {&method1, "", "#7f7f7f"}}, sc.name));
   std::cout << "wrote " << (out / "plan.json").string() << " and " << (out / "plan.svg").string() << '\n';
 }
 

@@ -51,7 +51,8 @@ core::LayoutOptions layout_options(const GenerateArgs& a) {
   o.radius = a.radius;
   if (o.layout == core::Layout::Hex) {
     require(std::isfinite(a.isd) && a.isd > 0.0, "--isd must be a positive number of metres");
-    require(std::isfinite(a.jitter) && a.jitter >= 0.0 && a.jitter <= 1.0, "--jitter must be 0 to 1 (a fraction of --isd)");
+    require(std::isfinite(a.jitter) && a.jitter >= 0.0 && a.jitter <= 1.0,
+            "--jitter must be 0 to 1 (a fraction of --isd)");
     require(std::isfinite(a.holes) && a.holes >= 0.0 && a.holes < 1.0, "--holes must be at least 0 and below 1");
     o.isd = a.isd;
     o.jitter = a.jitter;
@@ -100,7 +101,8 @@ void run_generate(const GenerateArgs& a) {
 
 void add_generate_command(CLI::App& app) {
   auto args = std::make_shared<GenerateArgs>();
-  CLI::App* cmd = app.add_subcommand("generate", "write a seeded random network (uniform or hexagonal sites) as a scenario file, with query pairs");
+  CLI::App* cmd = app.add_subcommand(
+      "generate", "write a seeded random network (uniform or hexagonal sites) as a scenario file, with query pairs");
   cmd->add_option("--layout", args->layout, "uniform or hex (jittered hexagonal sites with holes)")
       ->capture_default_str()
       ->check(CLI::IsMember({"uniform", "hex"}));
@@ -114,8 +116,11 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--height", args->height, "uniform: box height, m (default: --width)");
   cmd->add_option("--seed", args->seed, "seed of the network and its queries")->capture_default_str();
   cmd->add_option("--query-seed", args->query_seed, "seed of the queries alone (default: derived from --seed)");
-  cmd->add_option("--queries", args->queries, "also write this many start/goal pairs (\"queries\")")->capture_default_str();
-  cmd->add_option("--query-band", args->band, "NEAR,FAR: queries whose goal station is NEAR..FAR m from the start (default: crossings of the network)")
+  cmd->add_option("--queries", args->queries, "also write this many start/goal pairs (\"queries\")")
+      ->capture_default_str();
+  cmd->add_option(
+         "--query-band", args->band,
+         "NEAR,FAR: queries whose goal station is NEAR..FAR m from the start (default: crossings of the network)")
       ->delimiter(',')
       ->expected(2);
   cmd->add_option("--name", args->name, "scenario name (default: LAYOUT-LL-seedS)");

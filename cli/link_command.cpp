@@ -22,7 +22,9 @@ struct LinkArgs {
   InputOptionSet input;
 };
 
-nlohmann::json budget_value(bool present, double value) { return present ? nlohmann::json(value) : nlohmann::json(nullptr); }
+nlohmann::json budget_value(bool present, double value) {
+  return present ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
 
 nlohmann::json budget_json(const core::LinkBudget& b, std::size_t users, double radius) {
   const bool aerial = b.channel != core::Channel::FreeSpace;
@@ -54,27 +56,36 @@ std::string fixed_cell(double x, int decimals) {
   return os.str();
 }
 
-std::string link_table(const core::Scenario& sc, const std::vector<std::size_t>& users, const std::vector<double>& radii,
-                       std::size_t direct) {
+std::string link_table(const core::Scenario& sc, const std::vector<std::size_t>& users,
+                       const std::vector<double>& radii, std::size_t direct) {
   std::ostringstream os;
   os << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
      << core::radius_text(sc) << ")\n";
   if (!sc.links.empty()) {
     const std::vector<std::pair<std::string, int>> columns{
-        {"#", 3},        {"model", 11},    {"stations", 9}, {"H m", 7},       {"Hg m", 7},      {"fc GHz", 7},
-        {"P dBm", 7},    {"G dBi", 6},     {"N dBm", 8},    {"gamma0 dB", 10}, {"s_min dB", 9}, {"margin dB", 10},
-        {"p", 6},        {"radius m", 10}, {"snr@r dB", 9}};
+        {"#", 3},        {"model", 11},     {"stations", 9}, {"H m", 7},       {"Hg m", 7},
+        {"fc GHz", 7},   {"P dBm", 7},      {"G dBi", 6},    {"N dBm", 8},     {"gamma0 dB", 10},
+        {"s_min dB", 9}, {"margin dB", 10}, {"p", 6},        {"radius m", 10}, {"snr@r dB", 9}};
     for (const auto& [name, width] : columns) os << std::left << std::setw(width) << name;
     os << '\n';
     for (std::size_t k = 0; k < sc.links.size(); ++k) {
       const core::LinkBudget& b = sc.links[k];
       const bool aerial = b.channel != core::Channel::FreeSpace;
-      const std::vector<std::string> cells{
-          std::to_string(k), std::string(core::to_string(b.channel)), std::to_string(users[k]), fixed_cell(b.uav_altitude, 1),
-          fixed_cell(b.gbs_height, 1), fixed_cell(b.carrier_ghz, 2), b.power ? fixed_cell(b.power->tx_power_dbm, 1) : "-",
-          b.power ? fixed_cell(b.power->antenna_gain_dbi, 1) : "-", b.power ? fixed_cell(b.power->noise_dbm(), 1) : "-",
-          fixed_cell(b.snr_ref_db, 2), fixed_cell(b.snr_min_db, 2), fixed_cell(b.margin_db, 2), aerial ? fixed_cell(b.coverage_probability, 3) : "-",
-          fixed_cell(radii[k], 1), fixed_cell(b.snr_db(radii[k]), 2)};
+      const std::vector<std::string> cells{std::to_string(k),
+                                           std::string(core::to_string(b.channel)),
+                                           std::to_string(users[k]),
+                                           fixed_cell(b.uav_altitude, 1),
+                                           fixed_cell(b.gbs_height, 1),
+                                           fixed_cell(b.carrier_ghz, 2),
+                                           b.power ? fixed_cell(b.power->tx_power_dbm, 1) : "-",
+                                           b.power ? fixed_cell(b.power->antenna_gain_dbi, 1) : "-",
+                                           b.power ? fixed_cell(b.power->noise_dbm(), 1) : "-",
+                                           fixed_cell(b.snr_ref_db, 2),
+                                           fixed_cell(b.snr_min_db, 2),
+                                           fixed_cell(b.margin_db, 2),
+                                           aerial ? fixed_cell(b.coverage_probability, 3) : "-",
+                                           fixed_cell(radii[k], 1),
+                                           fixed_cell(b.snr_db(radii[k]), 2)};
       for (std::size_t c = 0; c < cells.size(); ++c) os << std::left << std::setw(columns[c].second) << cells[c];
       os << '\n';
     }
@@ -105,9 +116,11 @@ void run_link(const LinkArgs& a) {
   for (std::size_t k = 0; k < sc.links.size(); ++k) budgets.push_back(budget_json(sc.links[k], users[k], radii[k]));
   nlohmann::json stations = nlohmann::json::array();
   for (const core::Station& s : sc.stations) {
-    stations.push_back({{"id", s.id}, {"radius", s.radius}, {"link", s.link < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.link)}});
+    stations.push_back(
+        {{"id", s.id}, {"radius", s.radius}, {"link", s.link < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.link)}});
   }
-  write_json(a.json, {{"scenario", sc.name}, {"links", budgets}, {"radii", core::radii_to_json(sc)}, {"stations", stations}});
+  write_json(a.json,
+             {{"scenario", sc.name}, {"links", budgets}, {"radii", core::radii_to_json(sc)}, {"stations", stations}});
 }
 
 }  // namespace
@@ -116,7 +129,8 @@ void add_link_command(CLI::App& app) {
   auto args = std::make_shared<LinkArgs>();
   CLI::App* cmd = app.add_subcommand("link", "print the link budget behind each station's coverage radius");
   cmd->add_option("scenario", args->scenario, "scenario JSON file")->required();
-  cmd->add_option("--json", args->json, "write the budgets and every station's radius as JSON to FILE, or - for stdout");
+  cmd->add_option("--json", args->json,
+                  "write the budgets and every station's radius as JSON to FILE, or - for stdout");
   args->input.add_to(*cmd);
   cmd->callback([args] { run_link(*args); });
 }

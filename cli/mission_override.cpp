@@ -28,7 +28,8 @@ core::Vec2 parse_point(const std::string& value, const std::string& option, cons
   if (comma == std::string::npos || value.find(',', comma + 1) != std::string::npos) {
     throw UsageError(option + " " + value + ": expected two numbers X,Y" + (sc.projection ? " (lon,lat)" : ""));
   }
-  const core::Vec2 p(parse_number(value.substr(0, comma), option, value), parse_number(value.substr(comma + 1), option, value));
+  const core::Vec2 p(parse_number(value.substr(0, comma), option, value),
+                     parse_number(value.substr(comma + 1), option, value));
   if (sc.projection) {
     try {
       return core::checked_to_metres(*sc.projection, p, option);
@@ -45,8 +46,9 @@ core::Vec2 parse_point(const std::string& value, const std::string& option, cons
 }  // namespace
 
 void MissionOverride::add_to(CLI::App& cmd) {
-  cmd.add_option("--start", start, "take off here instead of the scenario's start: X,Y in its coordinates (lon,lat for "
-                                   "a lon/lat scenario)");
+  cmd.add_option("--start", start,
+                 "take off here instead of the scenario's start: X,Y in its coordinates (lon,lat for "
+                 "a lon/lat scenario)");
   cmd.add_option("--goal", goal, "land here instead of the scenario's goal: X,Y as --start");
 }
 

@@ -25,8 +25,9 @@ double outage_seconds(const std::string& flag, const std::string& text) {
 }  // namespace
 
 void OutageFlags::add_to(CLI::App& cmd) {
-  max_ = cmd.add_option("--max-outage", max_text_,
-                        "SECONDS: each outage (time out of coverage) at most this long (plan: selects --method outage)");
+  max_ =
+      cmd.add_option("--max-outage", max_text_,
+                     "SECONDS: each outage (time out of coverage) at most this long (plan: selects --method outage)");
   total_ = cmd.add_option("--total-outage", total_text_,
                           "SECONDS: all outages together at most this long (plan: selects --method outage)");
   method_ = cmd.get_option_no_throw("--method");
@@ -81,8 +82,7 @@ std::string outage_summary(const core::PlanResult& r) {
   for (std::size_t i = 0; i < o.pieces.size(); ++i) {
     const core::OutagePiece& p = o.pieces[i];
     os << std::setprecision(1) << "  outage " << i + 1 << ": (" << p.from.x() << ", " << p.from.y() << ") -> ("
-       << p.to.x() << ", " << p.to.y() << ")   " << p.length << " m   " << std::setprecision(3) << p.duration
-       << " s\n";
+       << p.to.x() << ", " << p.to.y() << ")   " << p.length << " m   " << std::setprecision(3) << p.duration << " s\n";
   }
   return os.str();
 }

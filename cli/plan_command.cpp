@@ -84,8 +84,8 @@ std::string query_line(std::size_t i, const core::Query& q, const core::PlanResu
     return os.str();
   }
   os << std::fixed << std::setprecision(1) << "feasible: yes   length: " << r.length << " m   time: " << r.time
-     << " s   stations: " << r.sequence.size() << "   handovers: " << r.handovers.size() << "   wall time: "
-     << std::setprecision(3) << r.stats.wall_time_s * 1e3 << " ms\n";
+     << " s   stations: " << r.sequence.size() << "   handovers: " << r.handovers.size()
+     << "   wall time: " << std::setprecision(3) << r.stats.wall_time_s * 1e3 << " ms\n";
   return os.str();
 }
 
@@ -98,8 +98,8 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostream& human = a.json == "-" || a.geojson.on_stdout() ? std::cerr : std::cout;
   human << "scenario: " << (sc.name.empty() ? "-" : sc.name) << " (" << sc.stations.size() << " stations, "
-        << core::radius_text(sc) << ")   method: " << planner->name() << "   queries: " << queries.size() << "   wall time: "
-        << std::fixed << std::setprecision(3) << wall * 1e3 << " ms\n";
+        << core::radius_text(sc) << ")   method: " << planner->name() << "   queries: " << queries.size()
+        << "   wall time: " << std::fixed << std::setprecision(3) << wall * 1e3 << " ms\n";
   nlohmann::json list = nlohmann::json::array();
   std::vector<core::PlanDrawing> drawings;
   std::vector<const core::PlanResult*> paths;
@@ -152,7 +152,8 @@ void run_plan(PlanArgs& a) {
     sc.queries.clear();
   }
   const bool several = !a.queries.empty() || !sc.queries.empty();
-  if (several && !a.timeseries.empty()) throw UsageError("--timeseries samples one flight: it does not apply to several queries");
+  if (several && !a.timeseries.empty())
+    throw UsageError("--timeseries samples one flight: it does not apply to several queries");
   if (!a.queries.empty()) return run_queries(a, sc, queries_file(a.queries, sc, a.input));
   if (!sc.queries.empty()) return run_queries(a, sc, sc.queries);
   auto planner = core::make_planner(a.plan.method, a.plan.resolved());

@@ -37,8 +37,9 @@ void run_reproduce(const ReproduceArgs& a) {
   ensure_folder(ctx.out);
   const auto t0 = std::chrono::steady_clock::now();
 
-  std::string summary = "# cellfly reproduce: measured values\n\nscenario: " + path + "; seed " + std::to_string(a.seed) +
-                        (a.quick ? "; quick" : "") + "; exact method: " + reproduce::exact_method() + "\n\n";
+  std::string summary = "# cellfly reproduce: measured values\n\nscenario: " + path + "; seed " +
+                        std::to_string(a.seed) + (a.quick ? "; quick" : "") +
+                        "; exact method: " + reproduce::exact_method() + "\n\n";
   record(summary, "Fig. 7-8", reproduce::sequences_figure(ctx));
   record(summary, "Fig. 9-10", reproduce::quantisation_figures(ctx));
   const std::vector<reproduce::InstanceRun> runs = reproduce::run_instances(ctx);
@@ -48,8 +49,8 @@ void run_reproduce(const ReproduceArgs& a) {
   record(summary, "Gap to the exact optimum", reproduce::gap_figure(ctx, runs));
   record(summary, "Runtime vs L", reproduce::runtime_figure(ctx));
   write_text((ctx.out / "summary.md").string(), summary);
-  std::cout << "wrote summary.md (" << reproduce::fixed(
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1)
+  std::cout << "wrote summary.md ("
+            << reproduce::fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1)
             << " s)\n";
 }
 
@@ -57,7 +58,8 @@ void run_reproduce(const ReproduceArgs& a) {
 
 void add_reproduce_command(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
-  CLI::App* cmd = app.add_subcommand("reproduce", "the paper's figures and tables as SVG/CSV, plus the exact-optimum audit");
+  CLI::App* cmd =
+      app.add_subcommand("reproduce", "the paper's figures and tables as SVG/CSV, plus the exact-optimum audit");
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--scenario", args->scenario, "map for Fig. 7-10, 12, 13 (default: bundled default.json)");
   cmd->add_option("--seed", args->seed, "seed of the random instances")->capture_default_str();

@@ -29,8 +29,8 @@ std::string speeds_summary(const core::EnergyParams& e, double max_speed) {
   const double v_mr = core::minimum_energy_speed(e, max_speed);
   std::ostringstream os;
   os << std::fixed << std::setprecision(2);
-  os << "minimum-power speed V_mp: " << v_mp << " m/s (P = " << std::setprecision(1)
-     << core::propulsion_power(e, v_mp) << " W; hover " << core::propulsion_power(e, 0.0) << " W)\n";
+  os << "minimum-power speed V_mp: " << v_mp << " m/s (P = " << std::setprecision(1) << core::propulsion_power(e, v_mp)
+     << " W; hover " << core::propulsion_power(e, 0.0) << " W)\n";
   os << std::setprecision(2) << "minimum-energy speed V_mr: " << v_mr << " m/s (E/D = " << std::setprecision(3)
      << core::energy_per_metre(e, v_mr) << " J/m)\n";
   return os.str();
@@ -74,7 +74,9 @@ void add_tradeoff_command(CLI::App& app) {
   cmd->add_option("scenario", args->scenario, "scenario JSON file")->required();
   cmd->add_option("--svg", args->svg, "plot the Pareto boundary to FILE");
   cmd->add_option("--csv", args->csv, "write the boundary (speed, time, energy) to FILE");
-  cmd->add_option("--samples", args->samples, "points on the boundary")->capture_default_str()->check(CLI::Range(2, 100000));
+  cmd->add_option("--samples", args->samples, "points on the boundary")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
   args->plan.add_to(*cmd);
   args->input.add_to(*cmd);
   cmd->callback([args] { run_tradeoff(*args); });

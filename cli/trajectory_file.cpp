@@ -20,7 +20,9 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) { throw core::ScenarioError(path + ": " + what); }
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw core::ScenarioError(path + ": " + what);
+}
 
 std::string read_file(const std::string& path) {
   std::error_code ec;
@@ -88,7 +90,9 @@ TrajectoryFile parse_json(const std::string& path, const std::string& text, cons
   if (!w.is_array()) fail(path, "waypoints must be an array of [x, y], got " + type_name(w));
   for (std::size_t i = 0; i < w.size(); ++i) {
     const std::string at = "waypoints[" + std::to_string(i) + "]";
-    if (!w[i].is_array() || w[i].size() != 2) fail(path, at + " must be [x, y], got " + (w[i].is_array() ? "an array of " + std::to_string(w[i].size()) : type_name(w[i])));
+    if (!w[i].is_array() || w[i].size() != 2)
+      fail(path, at + " must be [x, y], got " +
+                     (w[i].is_array() ? "an array of " + std::to_string(w[i].size()) : type_name(w[i])));
     const double x = number(path, w[i][0], at + "[0]");
     const double y = number(path, w[i][1], at + "[1]");
     check_coordinate(path, x, at + "[0]");
@@ -112,7 +116,8 @@ TrajectoryFile parse_json(const std::string& path, const std::string& text, cons
   if (doc.contains("times")) {
     const json& t = doc["times"];
     if (!t.is_array()) fail(path, "times must be an array of numbers, got " + type_name(t));
-    for (std::size_t i = 0; i < t.size(); ++i) out.trajectory.times.push_back(number(path, t[i], "times[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < t.size(); ++i)
+      out.trajectory.times.push_back(number(path, t[i], "times[" + std::to_string(i) + "]"));
   }
   return out;
 }
@@ -165,27 +170,32 @@ TrajectoryFile parse_csv(const std::string& path, const std::string& text, core:
       for (std::size_t k = 0; k < header.size(); ++k) {
         const std::string& h = header[k];
         const int col = static_cast<int>(k);
-        if (h == "x") cx = col;
-        else if (h == "y") cy = col;
-        else if (h == "t") ct = col;
+        if (h == "x")
+          cx = col;
+        else if (h == "y")
+          cy = col;
+        else if (h == "t")
+          ct = col;
         else {
           const auto meant = core::did_you_mean(h, kTrajectoryColumns);
           warnings.add(path, "unknown column \"" + h + "\"" + (meant ? " (did you mean \"" + *meant + "\"?)" : ""));
         }
       }
-      if (cx < 0 || cy < 0) fail(path, "line " + std::to_string(number_of_line) + ": the header must name the columns x,y[,t]");
+      if (cx < 0 || cy < 0)
+        fail(path, "line " + std::to_string(number_of_line) + ": the header must name the columns x,y[,t]");
       continue;
     }
     if (cells.size() != header.size()) {
-      fail(path, "line " + std::to_string(number_of_line) + " has " + std::to_string(cells.size()) + " values, the header " +
-                     std::to_string(header.size()));
+      fail(path, "line " + std::to_string(number_of_line) + " has " + std::to_string(cells.size()) +
+                     " values, the header " + std::to_string(header.size()));
     }
     const double x = csv_number(path, cells[static_cast<std::size_t>(cx)], number_of_line, "x");
     const double y = csv_number(path, cells[static_cast<std::size_t>(cy)], number_of_line, "y");
     check_coordinate(path, x, "line " + std::to_string(number_of_line) + ", column x");
     check_coordinate(path, y, "line " + std::to_string(number_of_line) + ", column y");
     out.trajectory.waypoints.emplace_back(x, y);
-    if (ct >= 0) out.trajectory.times.push_back(csv_number(path, cells[static_cast<std::size_t>(ct)], number_of_line, "t"));
+    if (ct >= 0)
+      out.trajectory.times.push_back(csv_number(path, cells[static_cast<std::size_t>(ct)], number_of_line, "t"));
   }
   if (header.empty()) fail(path, "empty file (expected a header line x,y[,t] and waypoints)");
   return out;
@@ -198,12 +208,14 @@ TrajectoryFile load_trajectory(const std::string& path, const core::Scenario& sc
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) fail(path, "empty file (expected a JSON object or CSV with a header x,y[,t])");
   TrajectoryFile out = text[first] == '{' || text[first] == '[' ? parse_json(path, text, scenario, warnings)
-                                                                  : parse_csv(path, text, warnings);
+                                                                : parse_csv(path, text, warnings);
   const verify::Trajectory& t = out.trajectory;
-  if (t.waypoints.size() < 2) fail(path, "a trajectory needs at least 2 waypoints, got " + std::to_string(t.waypoints.size()));
+  if (t.waypoints.size() < 2)
+    fail(path, "a trajectory needs at least 2 waypoints, got " + std::to_string(t.waypoints.size()));
   if (!t.times.empty()) {
     if (t.times.size() != t.waypoints.size()) {
-      fail(path, "times has " + std::to_string(t.times.size()) + " values for " + std::to_string(t.waypoints.size()) + " waypoints");
+      fail(path, "times has " + std::to_string(t.times.size()) + " values for " + std::to_string(t.waypoints.size()) +
+                     " waypoints");
     }
     for (std::size_t i = 1; i < t.times.size(); ++i) {
       if (t.times[i] < t.times[i - 1]) fail(path, "times decrease at waypoint " + std::to_string(i));

@@ -45,7 +45,8 @@ void run_verify(const VerifyArgs& a) {
     const std::unique_ptr<core::Planner> planner = core::make_planner(a.plan.method, o);
     const core::PlanResult plan = planner->plan(sc);
     if (plan.feasible() && !verify::verifiable(plan)) {
-      throw UsageError("verify --method " + a.plan.method + ": its path is not one handover point per region of a "
+      throw UsageError("verify --method " + a.plan.method +
+                       ": its path is not one handover point per region of a "
                        "station sequence, so it cannot be verified");
     }
     report = verify::verify_plan(sc, plan, options);
@@ -71,9 +72,10 @@ void run_verify(const VerifyArgs& a) {
 void add_verify_command(CLI::App& app) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "verify", "plan (paper method by default: every candidate sequence; --method M: M's own sequence), then "
-                "bracket each sequence's optimum with rigorous dual bounds, decide feasibility exactly and run "
-                "numerical checks (solvers, Proposition 1, KKT)");
+      "verify",
+      "plan (paper method by default: every candidate sequence; --method M: M's own sequence), then "
+      "bracket each sequence's optimum with rigorous dual bounds, decide feasibility exactly and run "
+      "numerical checks (solvers, Proposition 1, KKT)");
   cmd->add_option("scenario", args->scenario, "scenario JSON file")->required();
   cmd->add_option("--json", args->json, "write the report as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg, "draw the scenario and the planner's trajectory to FILE");

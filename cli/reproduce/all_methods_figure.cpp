@@ -26,8 +26,8 @@ FigureOutput all_methods_figure(const Context& ctx) {
     const double time = r.length / speed;
     csv += name + "," + (r.feasible() ? "1" : "0") + "," + fixed(r.length, 9) + "," + fixed(time, 9) + "," +
            sequence_text(ctx.scenario, r) + "," + fixed(plans.back().seconds, 6) + "\n";
-    table += "| " + name + " | " + fixed(r.length, 1) + " | " + fixed(time, 2) + " | " + sequence_text(ctx.scenario, r) +
-             " | " + fixed(1000.0 * plans.back().seconds, 2) + " |\n";
+    table += "| " + name + " | " + fixed(r.length, 1) + " | " + fixed(time, 2) + " | " +
+             sequence_text(ctx.scenario, r) + " | " + fixed(1000.0 * plans.back().seconds, 2) + " |\n";
   }
   FigureOutput f;
   f.files.push_back(save(ctx, "fig12_all_methods.svg",

@@ -40,7 +40,8 @@ FigureOutput iterations_figure(const Context& ctx, const std::vector<InstanceRun
   chart.add(median);
   FigureOutput f;
   f.files.push_back(save(ctx, "fig11_iterations.svg", chart.svg()));
-  f.summary = std::to_string(points.x.size()) + " feasible instances of " + std::to_string(runs.size()) + ".\n\n" + table;
+  f.summary =
+      std::to_string(points.x.size()) + " feasible instances of " + std::to_string(runs.size()) + ".\n\n" + table;
   return f;
 }
 

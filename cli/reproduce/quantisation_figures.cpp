@@ -34,12 +34,18 @@ FigureOutput quantisation_figures(const Context& ctx) {
   options.x_scale = verify::AxisScale::Log;
   verify::LineChart chart(options);
   chart.add(lengths);
-  chart.add({"paper", {qs.front() * 1.0, qs.back() * 1.0}, {paper.length, paper.length}, verify::SeriesStyle::Line,
-             "#1f77b4", true});
+  chart.add({"paper",
+             {qs.front() * 1.0, qs.back() * 1.0},
+             {paper.length, paper.length},
+             verify::SeriesStyle::Line,
+             "#1f77b4",
+             true});
 
   FigureOutput f;
-  f.files.push_back(save(ctx, "fig09_method2_paths.svg",
-                         core::plan_svg(ctx.scenario, drawings, "Fig. 9: Method II with Q = 2..32 vs the paper method, scenario " + ctx.map_name)));
+  f.files.push_back(
+      save(ctx, "fig09_method2_paths.svg",
+           core::plan_svg(ctx.scenario, drawings,
+                          "Fig. 9: Method II with Q = 2..32 vs the paper method, scenario " + ctx.map_name)));
   f.files.push_back(save(ctx, "fig10_length_vs_q.svg", chart.svg()));
   f.files.push_back(save(ctx, "fig10_length_vs_q.csv", csv));
   f.summary = "Paper method: " + fixed(paper.length, 1) + " m.\n\n" + table;

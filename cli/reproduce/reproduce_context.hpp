@@ -16,7 +16,7 @@ struct Context {
   core::Scenario scenario;  ///< --scenario FILE, or the bundled examples/scenarios/default.json
   std::string map_name;     ///< the scenario's name (its file name when it has none), for titles
   std::uint64_t seed = 2026;
-  bool quick = false;       ///< fewer random instances (tests)
+  bool quick = false;  ///< fewer random instances (tests)
 };
 
 /// One figure's files and a few lines of Markdown saying what it shows, with its numbers.
@@ -50,11 +50,11 @@ struct InstanceRun {
 };
 std::vector<InstanceRun> run_instances(const Context& ctx);
 
-FigureOutput sequences_figure(const Context& ctx);                      // Fig. 7-8
-FigureOutput quantisation_figures(const Context& ctx);                  // Fig. 9-10
+FigureOutput sequences_figure(const Context& ctx);                                         // Fig. 7-8
+FigureOutput quantisation_figures(const Context& ctx);                                     // Fig. 9-10
 FigureOutput iterations_figure(const Context& ctx, const std::vector<InstanceRun>& runs);  // Fig. 11
-FigureOutput all_methods_figure(const Context& ctx);                    // Fig. 12, Table 3
-FigureOutput tradeoff_figure(const Context& ctx);                       // Fig. 13
+FigureOutput all_methods_figure(const Context& ctx);                                       // Fig. 12, Table 3
+FigureOutput tradeoff_figure(const Context& ctx);                                          // Fig. 13
 FigureOutput gap_figure(const Context& ctx, const std::vector<InstanceRun>& runs);
 FigureOutput runtime_figure(const Context& ctx);
 

@@ -73,10 +73,12 @@ std::optional<std::string> height_error(Channel c, double h_ut) {
   const auto range = valid_heights(c);
   if (!range || (h_ut > range->above && h_ut <= range->at_most)) return std::nullopt;
   std::string terrestrial = c == Channel::RmaAv ? "RMa" : c == Channel::UmaAv ? "UMa" : "UMi";
-  std::string text = "link.model \"" + std::string(to_string(c)) + "\" is defined for UAV heights " + format(range->above) +
-                     " m < uav_altitude <= " + format(range->at_most) + " m (TR 36.777 Table B-2), got " + format(h_ut) + " m";
+  std::string text = "link.model \"" + std::string(to_string(c)) + "\" is defined for UAV heights " +
+                     format(range->above) + " m < uav_altitude <= " + format(range->at_most) +
+                     " m (TR 36.777 Table B-2), got " + format(h_ut) + " m";
   if (h_ut <= range->above && h_ut >= 1.5) {
-    text += "; below that the report uses the terrestrial " + terrestrial + " model of TR 38.901, which cellfly does not implement";
+    text += "; below that the report uses the terrestrial " + terrestrial +
+            " model of TR 38.901, which cellfly does not implement";
   }
   return text;
 }
@@ -91,8 +93,7 @@ double los_probability(Channel c, double d2d, double h_ut) {
     case Channel::UmaAv:
       if (h_ut > 100.0) return 1.0;
       return los_beyond(d2d, std::max(460.0 * lh - 700.0, 18.0), 4300.0 * lh - 3800.0);
-    case Channel::UmiAv:
-      return los_beyond(d2d, std::max(294.05 * lh - 432.94, 18.0), 233.98 * lh - 0.95);
+    case Channel::UmiAv: return los_beyond(d2d, std::max(294.05 * lh - 432.94, 18.0), 233.98 * lh - 0.95);
   }
   return 1.0;
 }
@@ -122,7 +123,8 @@ double nlos_path_loss_db(Channel c, double d3d, double h_ut, double fc_ghz) {
     case Channel::UmaAv:
       return -17.5 + (46.0 - 7.0 * lh) * ld + 20.0 * std::log10(40.0 * std::numbers::pi * fc_ghz / 3.0);
     case Channel::UmiAv:
-      return std::max(los_path_loss_db(c, d3d, h_ut, fc_ghz), 32.4 + (43.2 - 7.6 * lh) * ld + 20.0 * std::log10(fc_ghz));
+      return std::max(los_path_loss_db(c, d3d, h_ut, fc_ghz),
+                      32.4 + (43.2 - 7.6 * lh) * ld + 20.0 * std::log10(fc_ghz));
   }
   return 0.0;
 }

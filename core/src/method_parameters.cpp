@@ -36,8 +36,8 @@ const ParameterSpec& spec_of(std::string_view name) {
   for (const ParameterSpec& p : all_parameters()) names.push_back(p.name);
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown method parameter \"" + std::string(name) + "\"" + did_you_mean_text(name, names) +
-                              " (known: " + known + ")");
+  throw std::invalid_argument("unknown method parameter \"" + std::string(name) + "\"" +
+                              did_you_mean_text(name, names) + " (known: " + known + ")");
 }
 
 }  // namespace

@@ -45,7 +45,8 @@ std::size_t first_nearest(const std::vector<Line>& lines) {
 
 void walk_segment(const geometry::DiskIndex& index, const Vec2& p, const Vec2& q, std::vector<Run>& runs) {
   std::vector<Line> lines;
-  for (int k : index.disks_meeting_segment(p, q)) lines.push_back(line_for(index.disk(static_cast<std::size_t>(k)), k, p, q));
+  for (int k : index.disks_meeting_segment(p, q))
+    lines.push_back(line_for(index.disk(static_cast<std::size_t>(k)), k, p, q));
   if (lines.empty()) throw std::invalid_argument("associate_nearest_stations: the path leaves the coverage");
   std::size_t cur = first_nearest(lines);
   double s = 0.0;
@@ -82,7 +83,8 @@ void remove_revisits(std::vector<Run>& runs) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     for (std::size_t j = runs.size(); j-- > i + 1;) {
       if (runs[j].station == runs[i].station) {
-        runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(i + 1), runs.begin() + static_cast<std::ptrdiff_t>(j + 1));
+        runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                   runs.begin() + static_cast<std::ptrdiff_t>(j + 1));
         break;
       }
     }
@@ -103,7 +105,8 @@ AssociatedPath associate_nearest_stations(const geometry::DiskIndex& index, cons
     const Vec2& p = polyline.front();
     std::vector<Line> lines;
     for (int k : index.cell_disks(p)) {
-      if (index.disk(static_cast<std::size_t>(k)).contains(p)) lines.push_back(line_for(index.disk(static_cast<std::size_t>(k)), k, p, p));
+      if (index.disk(static_cast<std::size_t>(k)).contains(p))
+        lines.push_back(line_for(index.disk(static_cast<std::size_t>(k)), k, p, p));
     }
     if (lines.empty()) throw std::invalid_argument("associate_nearest_stations: the point is not covered");
     runs.push_back({lines[first_nearest(lines)].station, p});

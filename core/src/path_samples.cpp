@@ -27,7 +27,8 @@ int least_power_distance_station(const Scenario& sc, const Vec2& p) {
 }  // namespace
 
 std::vector<PathSample> sample_path(const Scenario& sc, const PlanResult& plan, double speed, double dt) {
-  if (!plan.feasible() || plan.waypoints.empty()) throw std::invalid_argument("no path to sample: the plan is infeasible");
+  if (!plan.feasible() || plan.waypoints.empty())
+    throw std::invalid_argument("no path to sample: the plan is infeasible");
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("the sampling step dt must be positive");
   if (!(speed > 0.0) || !std::isfinite(speed)) throw std::invalid_argument("the speed must be positive");
   const std::vector<Vec2>& w = plan.waypoints;
@@ -53,7 +54,7 @@ std::vector<PathSample> sample_path(const Scenario& sc, const PlanResult& plan, 
       out.point = w[leg] + f * (w[leg + 1] - w[leg]);
     }
     out.station = one_leg_per_station && !plan.sequence.empty() ? plan.sequence[leg]
-                                                                 : least_power_distance_station(sc, out.point);
+                                                                : least_power_distance_station(sc, out.point);
     out.distance = (out.point - sc.stations[static_cast<std::size_t>(out.station)].position).norm();
     return out;
   };

@@ -12,8 +12,6 @@ std::string_view to_string(PlanStatus status) {
   return "unknown";
 }
 
-std::string_view to_string(HandoverKind kind) {
-  return kind == HandoverKind::Turning ? "turning" : "non-turning";
-}
+std::string_view to_string(HandoverKind kind) { return kind == HandoverKind::Turning ? "turning" : "non-turning"; }
 
 }  // namespace cellfly::core

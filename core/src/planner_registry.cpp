@@ -15,8 +15,8 @@ namespace {
 
 // A method's parameter of the same name as another's must be the same parameter.
 bool same_parameter(const ParameterSpec& a, const ParameterSpec& b) {
-  return a.kind == b.kind && a.default_value == b.default_value && a.cli_flag() == b.cli_flag() &&
-         a.lower == b.lower && a.lower_open == b.lower_open && a.upper == b.upper && a.choices == b.choices;
+  return a.kind == b.kind && a.default_value == b.default_value && a.cli_flag() == b.cli_flag() && a.lower == b.lower &&
+         a.lower_open == b.lower_open && a.upper == b.upper && a.choices == b.choices;
 }
 
 std::vector<ParameterSpec> collect_parameters(const std::vector<MethodDescription>& methods) {
@@ -26,7 +26,8 @@ std::vector<ParameterSpec> collect_parameters(const std::vector<MethodDescriptio
       bool seen = false;
       for (const ParameterSpec& q : all) {
         if (q.name != p.name) continue;
-        if (!same_parameter(p, q)) throw std::logic_error("method parameter " + p.name + " is described twice, differently");
+        if (!same_parameter(p, q))
+          throw std::logic_error("method parameter " + p.name + " is described twice, differently");
         seen = true;
       }
       if (!seen) all.push_back(p);
@@ -40,8 +41,8 @@ std::vector<ParameterSpec> collect_parameters(const std::vector<MethodDescriptio
 // The one registration of each method.
 const std::vector<MethodDescription>& method_descriptions() {
   static const std::vector<MethodDescription> methods = {
-      paper::paper_method(),          visibility::visibility_method(), baselines::method1_method(),
-      baselines::method2_method(),    global::global_method(),         outage::outage_method(),
+      paper::paper_method(),       visibility::visibility_method(), baselines::method1_method(),
+      baselines::method2_method(), global::global_method(),         outage::outage_method(),
   };
   return methods;
 }

@@ -55,25 +55,25 @@ using std::literals::string_view_literals::operator""sv;
 
 // The keys of each object of the format (docs/cli.md "Scenario files"), and spellings users
 // write for them that edit distance alone would not suggest.
-constexpr std::array kTopKeys{"name"sv,  "description"sv, "stations"sv, "radius"sv, "radii"sv,
-                              "link"sv,  "start"sv,       "goal"sv,     "queries"sv, "uav"sv, "coordinates"sv, "outage"sv};
-constexpr std::array kTopAliases{std::pair{"r"sv, "radius"sv}, std::pair{"range"sv, "radius"sv},
-                                 std::pair{"gbs"sv, "stations"sv}, std::pair{"source"sv, "start"sv},
+constexpr std::array kTopKeys{"name"sv,  "description"sv, "stations"sv, "radius"sv, "radii"sv,       "link"sv,
+                              "start"sv, "goal"sv,        "queries"sv,  "uav"sv,    "coordinates"sv, "outage"sv};
+constexpr std::array kTopAliases{std::pair{"r"sv, "radius"sv},         std::pair{"range"sv, "radius"sv},
+                                 std::pair{"gbs"sv, "stations"sv},     std::pair{"source"sv, "start"sv},
                                  std::pair{"destination"sv, "goal"sv}, std::pair{"target"sv, "goal"sv}};
 constexpr std::array kStationKeys{"id"sv, "x"sv, "y"sv, "radius"sv, "link"sv};
 constexpr std::array kStationAliases{std::pair{"r"sv, "radius"sv}, std::pair{"name"sv, "id"sv}};
-constexpr std::array kUavKeys{"speed"sv, "max_speed"sv, "P0"sv, "Pi"sv, "U_tip"sv,
-                              "v0"sv,    "d0"sv,        "rho"sv, "s"sv, "A"sv};
+constexpr std::array kUavKeys{"speed"sv, "max_speed"sv, "P0"sv,  "Pi"sv, "U_tip"sv,
+                              "v0"sv,    "d0"sv,        "rho"sv, "s"sv,  "A"sv};
 constexpr std::array kUavAliases{std::pair{"vmax"sv, "max_speed"sv}, std::pair{"v_max"sv, "max_speed"sv},
                                  std::pair{"Vmax"sv, "max_speed"sv}, std::pair{"cruise_speed"sv, "speed"sv},
                                  std::pair{"v"sv, "speed"sv}};
-constexpr std::array kLinkKeys{"model"sv,           "snr_ref_db"sv,      "snr_min_db"sv,      "uav_altitude"sv,
-                               "gbs_height"sv,      "carrier_ghz"sv,     "margin_db"sv,       "coverage_probability"sv,
-                               "tx_power_dbm"sv,    "antenna_gain_dbi"sv, "noise_figure_db"sv, "bandwidth_mhz"sv};
-constexpr std::array kLinkAliases{std::pair{"gamma0"sv, "snr_ref_db"sv}, std::pair{"s_min"sv, "snr_min_db"sv},
-                                  std::pair{"H"sv, "uav_altitude"sv}, std::pair{"altitude"sv, "uav_altitude"sv},
-                                  std::pair{"Hg"sv, "gbs_height"sv}, std::pair{"channel"sv, "model"sv},
-                                  std::pair{"fc"sv, "carrier_ghz"sv}, std::pair{"frequency"sv, "carrier_ghz"sv},
+constexpr std::array kLinkKeys{"model"sv,        "snr_ref_db"sv,       "snr_min_db"sv,      "uav_altitude"sv,
+                               "gbs_height"sv,   "carrier_ghz"sv,      "margin_db"sv,       "coverage_probability"sv,
+                               "tx_power_dbm"sv, "antenna_gain_dbi"sv, "noise_figure_db"sv, "bandwidth_mhz"sv};
+constexpr std::array kLinkAliases{std::pair{"gamma0"sv, "snr_ref_db"sv},  std::pair{"s_min"sv, "snr_min_db"sv},
+                                  std::pair{"H"sv, "uav_altitude"sv},     std::pair{"altitude"sv, "uav_altitude"sv},
+                                  std::pair{"Hg"sv, "gbs_height"sv},      std::pair{"channel"sv, "model"sv},
+                                  std::pair{"fc"sv, "carrier_ghz"sv},     std::pair{"frequency"sv, "carrier_ghz"sv},
                                   std::pair{"power"sv, "tx_power_dbm"sv}, std::pair{"margin"sv, "margin_db"sv}};
 constexpr std::array kQueryKeys{"start"sv, "goal"sv};
 
@@ -166,7 +166,8 @@ LinkBudget read_link(const json& link, const std::string& where, const LinkBudge
   set("gbs_height", budget.gbs_height, kMaxCoordinate);
   if (link.contains("carrier_ghz")) {
     budget.carrier_ghz = r.positive(link["carrier_ghz"], at("carrier_ghz"));
-    if (budget.carrier_ghz > 100.0) r.fail(at("carrier_ghz") + " = " + format(budget.carrier_ghz) + " is out of range (0 < fc <= 100 GHz)");
+    if (budget.carrier_ghz > 100.0)
+      r.fail(at("carrier_ghz") + " = " + format(budget.carrier_ghz) + " is out of range (0 < fc <= 100 GHz)");
   }
   if (link.contains("margin_db")) {
     budget.margin_db = r.bounded(link["margin_db"], at("margin_db"), kMaxDecibels);
@@ -181,8 +182,9 @@ LinkBudget read_link(const json& link, const std::string& where, const LinkBudge
   const bool gives_power = link.contains("tx_power_dbm") || link.contains("antenna_gain_dbi") ||
                            link.contains("noise_figure_db") || link.contains("bandwidth_mhz");
   if (gives_power && link.contains("snr_ref_db")) {
-    r.fail(where + ": give either snr_ref_db or the transmit budget (tx_power_dbm, antenna_gain_dbi, noise_figure_db, "
-                   "bandwidth_mhz), not both");
+    r.fail(where +
+           ": give either snr_ref_db or the transmit budget (tx_power_dbm, antenna_gain_dbi, noise_figure_db, "
+           "bandwidth_mhz), not both");
   }
   if (link.contains("snr_ref_db")) budget.power.reset();
   if (gives_power) {
@@ -192,13 +194,15 @@ LinkBudget read_link(const json& link, const std::string& where, const LinkBudge
     set("noise_figure_db", power.noise_figure_db, kMaxDecibels);
     if (link.contains("bandwidth_mhz")) {
       power.bandwidth_mhz = r.positive(link["bandwidth_mhz"], at("bandwidth_mhz"));
-      if (power.bandwidth_mhz > 1e6) r.fail(at("bandwidth_mhz") + " = " + format(power.bandwidth_mhz) + " is out of range (<= 1e6 MHz)");
+      if (power.bandwidth_mhz > 1e6)
+        r.fail(at("bandwidth_mhz") + " = " + format(power.bandwidth_mhz) + " is out of range (<= 1e6 MHz)");
     }
     budget.power = power;
   }
   if (budget.power) budget.snr_ref_db = budget.power->snr_ref_db(budget.carrier_ghz);
   if (budget.channel == Channel::FreeSpace && link.contains("coverage_probability")) {
-    r.fail(at("coverage_probability") + " applies to the 3GPP models (rma-av, uma-av, umi-av); the free-space model has no fading");
+    r.fail(at("coverage_probability") +
+           " applies to the 3GPP models (rma-av, uma-av, umi-av); the free-space model has no fading");
   }
   if (const auto error = height_error(budget.channel, budget.uav_altitude)) r.fail(where + ": " + *error);
   return budget;
@@ -224,7 +228,7 @@ double link_radius(const LinkBudget& budget, const std::string& owner, const Rea
 // The scenario-wide radius: "radius", or the radius of "link" (then links[0]).
 struct SharedRadius {
   std::optional<double> radius;
-  LinkBudget link;       ///< the scenario's budget (defaults without "link"), the base of the stations'
+  LinkBudget link;  ///< the scenario's budget (defaults without "link"), the base of the stations'
   bool from_link = false;
 };
 
@@ -300,8 +304,8 @@ void read_outage(const json& doc, const Reader& r, OutageLimits& outage) {
   }
 }
 
-Station read_station(const json& s, std::size_t i, const json* radii, const SharedRadius& common,
-                     LinkTable& links, const Reader& r) {
+Station read_station(const json& s, std::size_t i, const json* radii, const SharedRadius& common, LinkTable& links,
+                     const Reader& r) {
   const std::string where = "stations[" + std::to_string(i) + "]";
   Station st;
   st.id = "g";
@@ -449,8 +453,8 @@ std::string read_capped(const std::filesystem::path& path, std::size_t max_bytes
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > max_bytes) {
-      const std::string cap = max_bytes % (1u << 20) == 0 ? std::to_string(max_bytes >> 20) + " MiB"
-                                                           : std::to_string(max_bytes) + " bytes";
+      const std::string cap =
+          max_bytes % (1u << 20) == 0 ? std::to_string(max_bytes >> 20) + " MiB" : std::to_string(max_bytes) + " bytes";
       throw ScenarioError(name + ": larger than " + cap + ", too large for a " + kind);
     }
   }
@@ -505,8 +509,8 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source, I
     Station st = read_station(stations[i], i, radii, common, links, r);
     const auto [it, fresh] = first_with_id.emplace(st.id, i);
     if (!fresh) {
-      r.fail("duplicate station id " + quote_for_message(st.id) + " (stations[" + std::to_string(it->second) + "] and stations[" +
-             std::to_string(i) + "])");
+      r.fail("duplicate station id " + quote_for_message(st.id) + " (stations[" + std::to_string(it->second) +
+             "] and stations[" + std::to_string(i) + "])");
     }
     sc.stations.push_back(std::move(st));
   }
@@ -583,11 +587,10 @@ std::string scenario_to_json(const Scenario& sc) {
     doc["queries"] = queries;
   }
   const EnergyParams& e = sc.uav.energy;
-  doc["uav"] = {{"speed", sc.uav.speed},       {"max_speed", sc.uav.max_speed},
-                {"P0", e.blade_profile_power}, {"Pi", e.induced_power},
-                {"U_tip", e.tip_speed},        {"v0", e.mean_induced_velocity},
-                {"d0", e.fuselage_drag_ratio}, {"rho", e.air_density},
-                {"s", e.rotor_solidity},       {"A", e.rotor_disc_area}};
+  doc["uav"] = {{"speed", sc.uav.speed},       {"max_speed", sc.uav.max_speed}, {"P0", e.blade_profile_power},
+                {"Pi", e.induced_power},       {"U_tip", e.tip_speed},          {"v0", e.mean_induced_velocity},
+                {"d0", e.fuselage_drag_ratio}, {"rho", e.air_density},          {"s", e.rotor_solidity},
+                {"A", e.rotor_disc_area}};
   if (sc.outage.max_duration_s) doc["outage"]["max_duration_s"] = *sc.outage.max_duration_s;
   if (sc.outage.total_duration_s) doc["outage"]["total_duration_s"] = *sc.outage.total_duration_s;
   return doc.dump(2, ' ', false, json::error_handler_t::replace);

@@ -13,11 +13,12 @@ void set_link_margin(Scenario& sc, double margin_db, const std::string& source) 
   auto fail = [&](const std::string& what) { throw ScenarioError(source + ": " + what); };
   std::ostringstream margin;
   margin << margin_db;
-  if (!(margin_db >= 0.0 && margin_db <= kMaxDecibels)) fail("the SNR margin must be in [0, 1000] dB, got " + margin.str());
+  if (!(margin_db >= 0.0 && margin_db <= kMaxDecibels))
+    fail("the SNR margin must be in [0, 1000] dB, got " + margin.str());
   for (std::size_t i = 0; i < sc.stations.size(); ++i) {
     if (sc.stations[i].link < 0) {
-      fail("an SNR margin of " + margin.str() + " dB needs a link budget, but " + sc.stations[i].id +
-           " (stations[" + std::to_string(i) + "]) has its radius given directly");
+      fail("an SNR margin of " + margin.str() + " dB needs a link budget, but " + sc.stations[i].id + " (stations[" +
+           std::to_string(i) + "]) has its radius given directly");
     }
   }
   std::vector<double> radii(sc.links.size());

@@ -36,13 +36,14 @@ int main(int argc, char** argv) {
             << "uncovered: " << c.uncovered_length << " m, at most " << c.max_violation_m << " m from the coverage\n"
             << "min margin (approximate): " << c.min_margin_m << " m\n";
   for (const verify::ServedLeg& leg : c.legs) {
-    std::cout << "  leg " << (leg.station < 0 ? std::string("(uncovered)") : sc.stations[static_cast<std::size_t>(leg.station)].id)
+    std::cout << "  leg "
+              << (leg.station < 0 ? std::string("(uncovered)") : sc.stations[static_cast<std::size_t>(leg.station)].id)
               << ": " << leg.length << " m\n";
   }
   if (c.optimum) std::cout << "optimum (global): " << c.optimum->length << " m, gap " << *c.gap << "\n";
   if (c.sequence_optimum) {
-    std::cout << "optimum for the path's sequence: " << c.sequence_optimum->length << " m (proved >= "
-              << c.sequence_optimum->lower_bound << ")\n";
+    std::cout << "optimum for the path's sequence: " << c.sequence_optimum->length
+              << " m (proved >= " << c.sequence_optimum->lower_bound << ")\n";
   }
   for (const std::string& w : c.warnings) std::cout << "warning: " << w << "\n";
   return 0;

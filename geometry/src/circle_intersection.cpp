@@ -68,8 +68,8 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
     const double d2 = delta.squaredNorm();
     const double outer = sum * sum - d2;
     const double inner = d2 - (ra - rb) * (ra - rb);
-    const double coordinates = std::max({std::abs(a.center.x()), std::abs(a.center.y()), std::abs(b.center.x()),
-                                         std::abs(b.center.y())});
+    const double coordinates =
+        std::max({std::abs(a.center.x()), std::abs(a.center.y()), std::abs(b.center.x()), std::abs(b.center.y())});
     const double rounding = 0x1p-52 * (sum * sum + 4.0 * d2 + 4.0 * d * coordinates);
     if (outer > 0x1p40 * rounding && inner > 0x1p40 * rounding) {
       const double h = std::sqrt(outer * inner) / (2.0 * d);
@@ -89,8 +89,8 @@ CircleIntersection intersect_circles(const Disk& a, const Disk& b) {
   const Wide d2 = add(square(dx), square(dy));
   const double outer = value(add(square(two_sum(ra, rb)), negate(d2)));
   const double inner = value(add(d2, negate(square(two_sum(ra, -rb)))));
-  const double scale = std::max({std::abs(a.center.x()), std::abs(a.center.y()), std::abs(b.center.x()),
-                                 std::abs(b.center.y()), ra, rb});
+  const double scale = std::max(
+      {std::abs(a.center.x()), std::abs(a.center.y()), std::abs(b.center.x()), std::abs(b.center.y()), ra, rb});
   const double h = outer > 0.0 && inner > 0.0 ? std::sqrt(outer * inner) / (2.0 * d) : 0.0;
   // A lens whose two corners round to nearly the same double is taken as its touching point.
   const bool resolvable = h > 16.0 * 0x1p-52 * scale;

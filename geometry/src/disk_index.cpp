@@ -86,8 +86,8 @@ DiskIndex::DiskIndex(std::vector<Disk> disks) : disks_(std::move(disks)) {
   std::vector<std::size_t> count(n_cells + 1, 0);
   auto box = [&](const Disk& d) {
     const double reach = d.radius + slack(d.radius) + margin;
-    return std::array<long, 4>{cell_x(d.center.x() - reach), cell_x(d.center.x() + reach),
-                               cell_y(d.center.y() - reach), cell_y(d.center.y() + reach)};
+    return std::array<long, 4>{cell_x(d.center.x() - reach), cell_x(d.center.x() + reach), cell_y(d.center.y() - reach),
+                               cell_y(d.center.y() + reach)};
   };
   for (const Disk& d : disks_) {
     const auto b = box(d);
@@ -210,9 +210,8 @@ bool DiskIndex::covers_segment(const Vec2& p, const Vec2& q) const {
   SeenMarks& seen = seen_marks();
   seen.begin(disks_.size());
   // Intervals not yet joined to the covered prefix [0, reach], smallest start first.
-  std::priority_queue<Interval, std::vector<Interval>, decltype([](const Interval& x, const Interval& y) {
-                        return x.lo > y.lo;
-                      })>
+  std::priority_queue<Interval, std::vector<Interval>,
+                      decltype([](const Interval& x, const Interval& y) { return x.lo > y.lo; })>
       pending;
   double reach = 0.0;
   bool covered = false;
@@ -257,7 +256,8 @@ std::vector<std::pair<int, int>> DiskIndex::overlapping_pairs() const {
       for (std::size_t b = a + 1; b < list.size(); ++b) {
         const int i = std::min(list[a], list[b]);
         const int j = std::max(list[a], list[b]);
-        if (disks_overlap(disks_[static_cast<std::size_t>(i)], disks_[static_cast<std::size_t>(j)])) pairs.emplace_back(i, j);
+        if (disks_overlap(disks_[static_cast<std::size_t>(i)], disks_[static_cast<std::size_t>(j)]))
+          pairs.emplace_back(i, j);
       }
     }
   }

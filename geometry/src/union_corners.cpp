@@ -7,8 +7,8 @@ namespace cellfly::geometry {
 std::vector<UnionCorner> union_corners(const DiskIndex& index) {
   std::vector<UnionCorner> out;
   for (const auto& [i, j] : index.overlapping_pairs()) {
-    const CircleIntersection x = intersect_circles(index.disk(static_cast<std::size_t>(i)),
-                                                   index.disk(static_cast<std::size_t>(j)));
+    const CircleIntersection x =
+        intersect_circles(index.disk(static_cast<std::size_t>(i)), index.disk(static_cast<std::size_t>(j)));
     if (x.relation == CircleRelation::Coincident || x.relation == CircleRelation::Nested) continue;
     for (int k = 0; k < x.count; ++k) {
       const Vec2& p = x.points[static_cast<std::size_t>(k)];

@@ -32,7 +32,8 @@ core::global::GlobalOptions::Search search_kind(const std::string& name) {
 
 std::vector<core::Vec2> point_rows(const py::handle& value, const char* what) {
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-  if (!a || a.ndim() != 2 || a.shape(1) != 2) throw std::invalid_argument(std::string(what) + " must be an (n, 2) array");
+  if (!a || a.ndim() != 2 || a.shape(1) != 2)
+    throw std::invalid_argument(std::string(what) + " must be an (n, 2) array");
   std::vector<core::Vec2> out(static_cast<std::size_t>(a.shape(0)));
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i] = {a.data()[2 * i], a.data()[2 * i + 1]};
@@ -53,67 +54,75 @@ void answer(const core::global::GlobalNetwork& network, const std::vector<core::
 }  // namespace
 
 void bind_global_network(py::module_& m) {
-  py::class_<NetworkObject>(m, "GlobalNetwork", R"(The scenario's network prepared once for many queries (the `global` method).
+  py::class_<NetworkObject>(m, "GlobalNetwork",
+                            R"(The scenario's network prepared once for many queries (the `global` method).
 
 GlobalNetwork(scenario, search="auto"): search "auto" (the corner graph where the coverage is
 sparse, else the navigation mesh), "intervals" or "corners". query(start, goal) answers one
 start -> goal pair exactly as cellfly.plan(..., method="global") would.)")
       .def(py::init([](const ScenarioObject& s, const std::string& search) {
-        core::global::GlobalOptions options;
-        options.search = search_kind(search);
-        NetworkObject out{s.scenario, nullptr};
-        py::gil_scoped_release release;
-        out.network = std::make_unique<core::global::GlobalNetwork>(*s.scenario, options);
-        return out;
-      }), py::arg("scenario"), py::arg("search") = "auto")
-      .def("query", [](const NetworkObject& n, const py::handle& start, const py::handle& goal) {
-        const core::Query q{to_point(start, "start"), to_point(goal, "goal")};
-        PlanObject out{{}, n.scenario, q};
-        {
-          py::gil_scoped_release release;
-          out.result = n.network->query(q.start, q.goal);
-        }
-        return out;
-      }, py::arg("start"), py::arg("goal"), "The shortest start -> goal path in the coverage: a Plan.")
-      .def("query_many", [](const NetworkObject& n, const py::handle& starts, const py::handle& goals, unsigned threads) {
-        const std::vector<core::Vec2> s = point_rows(starts, "starts");
-        const std::vector<core::Vec2> g = point_rows(goals, "goals");
-        if (s.size() != g.size()) {
-          throw std::invalid_argument("starts and goals differ in length (" + std::to_string(s.size()) + " and " +
-                                      std::to_string(g.size()) + ")");
-        }
-        if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-        std::vector<core::PlanResult> results(s.size());
-        {
-          py::gil_scoped_release release;
-          if (threads == 1 || s.size() < 2) {
-            answer(*n.network, s, g, 0, 1, results);
-          } else {
-            std::vector<std::exception_ptr> errors(threads);
-            std::vector<std::thread> workers;
-            for (unsigned t = 0; t < threads; ++t) {
-              workers.emplace_back([&, t] {
-                try {
-                  n.network->prepare_thread();
-                  answer(*n.network, s, g, t, threads, results);
-                } catch (...) {
-                  errors[t] = std::current_exception();
+             core::global::GlobalOptions options;
+             options.search = search_kind(search);
+             NetworkObject out{s.scenario, nullptr};
+             py::gil_scoped_release release;
+             out.network = std::make_unique<core::global::GlobalNetwork>(*s.scenario, options);
+             return out;
+           }),
+           py::arg("scenario"), py::arg("search") = "auto")
+      .def(
+          "query",
+          [](const NetworkObject& n, const py::handle& start, const py::handle& goal) {
+            const core::Query q{to_point(start, "start"), to_point(goal, "goal")};
+            PlanObject out{{}, n.scenario, q};
+            {
+              py::gil_scoped_release release;
+              out.result = n.network->query(q.start, q.goal);
+            }
+            return out;
+          },
+          py::arg("start"), py::arg("goal"), "The shortest start -> goal path in the coverage: a Plan.")
+      .def(
+          "query_many",
+          [](const NetworkObject& n, const py::handle& starts, const py::handle& goals, unsigned threads) {
+            const std::vector<core::Vec2> s = point_rows(starts, "starts");
+            const std::vector<core::Vec2> g = point_rows(goals, "goals");
+            if (s.size() != g.size()) {
+              throw std::invalid_argument("starts and goals differ in length (" + std::to_string(s.size()) + " and " +
+                                          std::to_string(g.size()) + ")");
+            }
+            if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+            std::vector<core::PlanResult> results(s.size());
+            {
+              py::gil_scoped_release release;
+              if (threads == 1 || s.size() < 2) {
+                answer(*n.network, s, g, 0, 1, results);
+              } else {
+                std::vector<std::exception_ptr> errors(threads);
+                std::vector<std::thread> workers;
+                for (unsigned t = 0; t < threads; ++t) {
+                  workers.emplace_back([&, t] {
+                    try {
+                      n.network->prepare_thread();
+                      answer(*n.network, s, g, t, threads, results);
+                    } catch (...) {
+                      errors[t] = std::current_exception();
+                    }
+                  });
                 }
-              });
+                for (std::thread& w : workers) w.join();
+                for (const std::exception_ptr& e : errors) {
+                  if (e) std::rethrow_exception(e);
+                }
+              }
             }
-            for (std::thread& w : workers) w.join();
-            for (const std::exception_ptr& e : errors) {
-              if (e) std::rethrow_exception(e);
+            py::list out(s.size());
+            for (std::size_t i = 0; i < s.size(); ++i) {
+              out[i] = py::cast(PlanObject{std::move(results[i]), n.scenario, core::Query{s[i], g[i]}});
             }
-          }
-        }
-        py::list out(s.size());
-        for (std::size_t i = 0; i < s.size(); ++i) {
-          out[i] = py::cast(PlanObject{std::move(results[i]), n.scenario, core::Query{s[i], g[i]}});
-        }
-        return out;
-      }, py::arg("starts"), py::arg("goals"), py::arg("threads") = 1,
-         "One Plan per row of starts and goals ((n, 2) arrays), as query() would give; threads=0: one per core.")
+            return out;
+          },
+          py::arg("starts"), py::arg("goals"), py::arg("threads") = 1,
+          "One Plan per row of starts and goals ((n, 2) arrays), as query() would give; threads=0: one per core.")
       .def_property_readonly("uses_corner_graph", [](const NetworkObject& n) { return n.network->uses_corner_graph(); })
       .def_property_readonly("memory_bytes", [](const NetworkObject& n) { return n.network->memory_bytes(); })
       .def("__repr__", [](const NetworkObject& n) {

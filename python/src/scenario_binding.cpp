@@ -157,46 +157,60 @@ scenario JSON. ids: station ids (default g0, g1, ...). Bad input raises Scenario
            py::arg("start") = py::none(), py::arg("goal") = py::none(), py::arg("link") = py::none(),
            py::arg("uav") = py::none(), py::arg("name") = py::none(), py::arg("ids") = py::none())
       .def_property_readonly("name", [](const ScenarioObject& s) { return s.scenario->name; })
-      .def_property_readonly("stations", [](const ScenarioObject& s) {
-        std::vector<core::Vec2> ps;
-        ps.reserve(s.scenario->stations.size());
-        for (const core::Station& st : s.scenario->stations) ps.push_back(st.position);
-        return points_array(ps);
-      }, "(L, 2) float64 array of the stations' positions")
-      .def_property_readonly("radii", [](const ScenarioObject& s) {
-        py::array_t<double> out(static_cast<py::ssize_t>(s.scenario->stations.size()));
-        for (std::size_t i = 0; i < s.scenario->stations.size(); ++i) out.mutable_data()[i] = s.scenario->stations[i].radius;
-        return out;
-      }, "(L,) float64 array of the coverage radii")
-      .def_property_readonly("ids", [](const ScenarioObject& s) {
-        std::vector<std::string> out;
-        for (const core::Station& st : s.scenario->stations) out.push_back(st.id);
-        return out;
-      })
+      .def_property_readonly(
+          "stations",
+          [](const ScenarioObject& s) {
+            std::vector<core::Vec2> ps;
+            ps.reserve(s.scenario->stations.size());
+            for (const core::Station& st : s.scenario->stations) ps.push_back(st.position);
+            return points_array(ps);
+          },
+          "(L, 2) float64 array of the stations' positions")
+      .def_property_readonly(
+          "radii",
+          [](const ScenarioObject& s) {
+            py::array_t<double> out(static_cast<py::ssize_t>(s.scenario->stations.size()));
+            for (std::size_t i = 0; i < s.scenario->stations.size(); ++i)
+              out.mutable_data()[i] = s.scenario->stations[i].radius;
+            return out;
+          },
+          "(L,) float64 array of the coverage radii")
+      .def_property_readonly("ids",
+                             [](const ScenarioObject& s) {
+                               std::vector<std::string> out;
+                               for (const core::Station& st : s.scenario->stations) out.push_back(st.id);
+                               return out;
+                             })
       .def_property_readonly("start", [](const ScenarioObject& s) { return point_or_none(s, s.scenario->start); })
       .def_property_readonly("goal", [](const ScenarioObject& s) { return point_or_none(s, s.scenario->goal); })
-      .def_property_readonly("uav", [](const ScenarioObject& s) {
-        return to_python(json::parse(core::scenario_to_json(*s.scenario))["uav"]);
-      }, "speed, max_speed and the energy model's parameters")
+      .def_property_readonly(
+          "uav",
+          [](const ScenarioObject& s) { return to_python(json::parse(core::scenario_to_json(*s.scenario))["uav"]); },
+          "speed, max_speed and the energy model's parameters")
       .def("__len__", [](const ScenarioObject& s) { return s.scenario->stations.size(); })
-      .def("to_json", [](const ScenarioObject& s) { return core::scenario_to_json(*s.scenario); },
-           "the scenario as scenario JSON text (what cellfly plan reads)")
-      .def("to_dict", [](const ScenarioObject& s) { return to_python(json::parse(core::scenario_to_json(*s.scenario))); })
+      .def(
+          "to_json", [](const ScenarioObject& s) { return core::scenario_to_json(*s.scenario); },
+          "the scenario as scenario JSON text (what cellfly plan reads)")
+      .def("to_dict",
+           [](const ScenarioObject& s) { return to_python(json::parse(core::scenario_to_json(*s.scenario))); })
       .def("__repr__", [](const ScenarioObject& s) {
         std::ostringstream os;
-        os << "Scenario(" << (s.scenario->name.empty() ? "" : "'" + s.scenario->name + "', ") << s.scenario->stations.size()
-           << " stations";
+        os << "Scenario(" << (s.scenario->name.empty() ? "" : "'" + s.scenario->name + "', ")
+           << s.scenario->stations.size() << " stations";
         if (s.mission) {
-          os << ", start=(" << s.scenario->start.x() << ", " << s.scenario->start.y() << "), goal=(" << s.scenario->goal.x()
-             << ", " << s.scenario->goal.y() << ")";
+          os << ", start=(" << s.scenario->start.x() << ", " << s.scenario->start.y() << "), goal=("
+             << s.scenario->goal.x() << ", " << s.scenario->goal.y() << ")";
         }
         os << ")";
         return os.str();
       });
 
-  m.def("load_scenario", [](const std::filesystem::path& path) {
-    return ScenarioObject{std::make_shared<const core::Scenario>(core::load_scenario(path)), true};
-  }, py::arg("path"), "Reads a scenario JSON file (the format of cellfly plan). Raises ScenarioError.");
+  m.def(
+      "load_scenario",
+      [](const std::filesystem::path& path) {
+        return ScenarioObject{std::make_shared<const core::Scenario>(core::load_scenario(path)), true};
+      },
+      py::arg("path"), "Reads a scenario JSON file (the format of cellfly plan). Raises ScenarioError.");
 }
 
 core::Vec2 to_point(const py::handle& value, const char* what) {

@@ -33,7 +33,8 @@ std::vector<int> station_sequence(const py::handle& value, const core::Scenario&
     const std::string at = "sequence[" + std::to_string(i++) + "]";
     if (py::isinstance<py::str>(item)) {
       const auto it = index.find(item.cast<std::string>());
-      if (it == index.end()) throw std::invalid_argument(at + ": no station with id \"" + item.cast<std::string>() + "\"");
+      if (it == index.end())
+        throw std::invalid_argument(at + ": no station with id \"" + item.cast<std::string>() + "\"");
       out.push_back(it->second);
     } else if (py::hasattr(item, "__index__") && !py::isinstance<py::bool_>(item)) {
       out.push_back(py::int_(item.attr("__index__")()).cast<int>());
@@ -66,7 +67,8 @@ py::dict verify_document(const ScenarioObject& s, const std::string& method, std
     } else {
       const core::PlanResult plan = core::make_planner(method, o)->plan(*s.scenario);
       if (plan.feasible() && !verify::verifiable(plan)) {
-        throw std::invalid_argument("verify method=\"" + method + "\": its path is not one handover point per region "
+        throw std::invalid_argument("verify method=\"" + method +
+                                    "\": its path is not one handover point per region "
                                     "of a station sequence, so it cannot be verified");
       }
       report = verify::verify_plan(*s.scenario, plan, options);
@@ -95,7 +97,8 @@ py::dict check_document(const ScenarioObject& s, const py::handle& waypoints, co
     }
   }
   const py::module_ warnings = py::module_::import("warnings");
-  for (const std::string& w : check.warnings) warnings.attr("warn")(w, py::module_::import("builtins").attr("UserWarning"), 2);
+  for (const std::string& w : check.warnings)
+    warnings.attr("warn")(w, py::module_::import("builtins").attr("UserWarning"), 2);
   return to_python(verify::check_to_json(check, *s.scenario, "")).cast<py::dict>();
 }
 

@@ -64,7 +64,8 @@ void report_excess(benchmark::State& state, double excess_sum, double plans) {
   state.counters["excess_pct"] = 100.0 * excess_sum / plans;
 }
 
-void visibility_run(benchmark::State& state, LayoutOptions (*layout)(std::size_t), visibility::VisibilityOptions options) {
+void visibility_run(benchmark::State& state, LayoutOptions (*layout)(std::size_t),
+                    visibility::VisibilityOptions options) {
   const auto& list = instances(layout(static_cast<std::size_t>(state.range(0))));
   double corners = 0.0;
   double tests = 0.0;
@@ -180,7 +181,8 @@ std::vector<SequenceProblem> random_sequence_problems() {
     }
     const AssociationGraph g(sc);
     if (g.start_stations().empty() || g.goal_stations().empty()) continue;
-    std::vector<int> seq{g.start_stations()[static_cast<std::size_t>(rng.uniform() * static_cast<double>(g.start_stations().size()))]};
+    std::vector<int> seq{
+        g.start_stations()[static_cast<std::size_t>(rng.uniform() * static_cast<double>(g.start_stations().size()))]};
     std::vector<char> used(sc.stations.size(), 0);
     used[static_cast<std::size_t>(seq.back())] = 1;
     while (seq.size() < 20 && !(g.covers_goal(seq.back()) && rng.uniform() < 0.4)) {
@@ -251,7 +253,13 @@ BENCHMARK_CAPTURE(BM_VisibilityPlain, network, network)->Arg(100)->Arg(1000)->Un
 BENCHMARK_CAPTURE(BM_Visibility, paper_size, paper_size)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Method1)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Method2)->Args({10, 8})->Args({20, 8})->Args({30, 8})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Method2)->Args({20, 2})->Args({20, 4})->Args({20, 16})->Args({20, 32})->Args({20, 64})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Method2)
+    ->Args({20, 2})
+    ->Args({20, 4})
+    ->Args({20, 16})
+    ->Args({20, 32})
+    ->Args({20, 64})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Paper)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 
 }  // namespace

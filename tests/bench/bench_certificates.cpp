@@ -129,10 +129,7 @@ void BM_PlannerCensus(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_AlternatingIteration20)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CertifyPath20)
-    ->ArgsProduct({{0, 1, 2, 3}, {12}})
-    ->Args({1, 15})
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CertifyPath20)->ArgsProduct({{0, 1, 2, 3}, {12}})->Args({1, 15})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CertifyTangentChain20)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlannerCensus)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

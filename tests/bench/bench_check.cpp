@@ -34,7 +34,8 @@ const Network& network() {
     const std::size_t per = std::max<std::size_t>(1, 999 / std::max<std::size_t>(1, w.size() - 1));
     for (std::size_t i = 0; i + 1 < w.size(); ++i) {
       for (std::size_t j = 0; j < per; ++j) {
-        n.along_optimum.waypoints.push_back(w[i] + (static_cast<double>(j) / static_cast<double>(per)) * (w[i + 1] - w[i]));
+        n.along_optimum.waypoints.push_back(w[i] +
+                                            (static_cast<double>(j) / static_cast<double>(per)) * (w[i + 1] - w[i]));
       }
     }
     n.along_optimum.waypoints.push_back(w.back());

@@ -144,20 +144,19 @@ std::string scale_row(const std::string& name, std::size_t stations, std::size_t
   const double n = static_cast<double>(pairs.size());
   std::ostringstream os;
   os << "| " << name << " | " << stations << " | " << (net.uses_corner_graph() ? "corners" : "intervals") << " | "
-     << fixed(prep, 3) << " | "
-     << fixed(static_cast<double>(net.memory_bytes()) / 1048576.0, 1) << " | " << fixed(peak_rss_mb(), 1) << " ("
-     << fixed(rss_before, 1) << ") | " << fixed(mean, 3) << " | " << fixed(percentile(ms, 0.5), 3) << " | "
-     << fixed(percentile(ms, 0.95), 3) << " | " << fixed(percentile(ms, 1.0), 3) << " | " << fixed(ms.front(), 3) << " | "
-     << fixed(100.0 * feasible / n, 0) << " | " << fixed(100.0 * straight / n, 0) << " | " << fixed(nodes / n, 0)
-     << " |\n";
+     << fixed(prep, 3) << " | " << fixed(static_cast<double>(net.memory_bytes()) / 1048576.0, 1) << " | "
+     << fixed(peak_rss_mb(), 1) << " (" << fixed(rss_before, 1) << ") | " << fixed(mean, 3) << " | "
+     << fixed(percentile(ms, 0.5), 3) << " | " << fixed(percentile(ms, 0.95), 3) << " | "
+     << fixed(percentile(ms, 1.0), 3) << " | " << fixed(ms.front(), 3) << " | " << fixed(100.0 * feasible / n, 0)
+     << " | " << fixed(100.0 * straight / n, 0) << " | " << fixed(nodes / n, 0) << " |\n";
   return os.str();
 }
 
 struct Timed {
-  bool ok = false;        // planned (feasible or not) within its limits
+  bool ok = false;  // planned (feasible or not) within its limits
   bool feasible = false;
   double length = 0.0;
-  double cpu = 0.0;       // seconds
+  double cpu = 0.0;  // seconds
 };
 
 // One plan in a child process: "ok feasible length cpu", or not ok (limit, time out).
@@ -225,8 +224,8 @@ std::string versus_visibility_row(const std::string& name, std::size_t stations,
   char rel[32];
   std::snprintf(rel, sizeof rel, "%.1e", worst);
   os << "| " << name << " | " << stations << " | " << instances << " (" << feasible << ") | " << fixed(1e3 * vis / n, 1)
-     << " | " << fixed(1e3 * glob / n, 2) << " | " << fixed(1e3 * query / n, 3) << " | " << ratio(vis / glob)
-     << " | " << ratio(vis / query) << " | " << agree << "/" << instances << " | " << rel << " |\n";
+     << " | " << fixed(1e3 * glob / n, 2) << " | " << fixed(1e3 * query / n, 3) << " | " << ratio(vis / glob) << " | "
+     << ratio(vis / query) << " | " << agree << "/" << instances << " | " << rel << " |\n";
   return os.str();
 }
 
@@ -237,7 +236,7 @@ std::string versus_baselines_row(std::size_t stations, std::size_t instances) {
   const std::vector<std::string> methods{"global", "visibility", "method2", "paper"};
   std::vector<double> cpu(methods.size(), 0.0);
   std::vector<int> planned(methods.size(), 0);
-  std::vector<int> not_longer(methods.size(), 0);  // global's length <= the method's
+  std::vector<int> not_longer(methods.size(), 0);   // global's length <= the method's
   std::vector<double> excess(methods.size(), 0.0);  // largest (method - global) / global
   std::vector<double> mean_excess(methods.size(), 0.0);
   int feasible = 0;
@@ -268,7 +267,8 @@ std::string versus_baselines_row(std::size_t stations, std::size_t instances) {
     return std::string(buf);
   };
   os << "| " << stations << " | " << feasible;
-  for (std::size_t m = 0; m < methods.size(); ++m) os << " | " << fixed(ms(m), 3) << (planned[m] < feasible ? " (" + std::to_string(planned[m]) + " planned)" : "");
+  for (std::size_t m = 0; m < methods.size(); ++m)
+    os << " | " << fixed(ms(m), 3) << (planned[m] < feasible ? " (" + std::to_string(planned[m]) + " planned)" : "");
   for (std::size_t m = 1; m < methods.size(); ++m) os << " | " << ratio(ms(m) / ms(0));
   for (std::size_t m = 2; m < methods.size(); ++m) {
     os << " | " << (planned[m] ? pct(mean_excess[m] / planned[m]) : "-") << " / " << pct(excess[m]);
@@ -288,16 +288,19 @@ void print_or_fail(const std::optional<std::string>& row, const std::string& wha
 int main(int argc, char** argv) {
   cellfly::geometry::restart_with_huge_page_malloc(argv);  // as the command line does
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1000, 10000}
-                                               : std::vector<std::size_t>{1000, 10000, 100000};
+  const std::vector<std::size_t> sizes =
+      quick ? std::vector<std::size_t>{1000, 10000} : std::vector<std::size_t>{1000, 10000, 100000};
   const std::size_t queries = quick ? 50 : 200;
 
   std::printf("## global at network scale\n\n");
-  std::printf("Preprocessing (CPU s), bytes held by the preprocessed structures, the row's peak resident\n"
-              "memory (before preprocessing in parentheses), and %zu queries on the network (CPU ms; first:\n"
-              "the network's first query, which also sets up the per-thread search storage).\n\n",
-              queries);
-  std::printf("| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
+  std::printf(
+      "Preprocessing (CPU s), bytes held by the preprocessed structures, the row's peak resident\n"
+      "memory (before preprocessing in parentheses), and %zu queries on the network (CPU ms; first:\n"
+      "the network's first query, which also sets up the per-thread search storage).\n\n",
+      queries);
+  std::printf(
+      "| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first "
+      "| feasible %% | straight %% | nodes |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string name : {"hex600", "hex800", "hex1000", "uniform"}) {
     for (std::size_t l : sizes) {
@@ -306,10 +309,13 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n## global at network scale, mission-length queries\n\n");
-  std::printf("The same networks and columns, with %zu query pairs 10-30 km apart (a UAV mission) instead\n"
-              "of crossings of the whole network.\n\n",
-              queries);
-  std::printf("| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
+  std::printf(
+      "The same networks and columns, with %zu query pairs 10-30 km apart (a UAV mission) instead\n"
+      "of crossings of the whole network.\n\n",
+      queries);
+  std::printf(
+      "| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first "
+      "| feasible %% | straight %% | nodes |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string name : {"hex600", "hex800", "hex1000", "uniform"}) {
     const std::size_t l = sizes.back();
@@ -317,25 +323,33 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n## global's two searches side by side\n\n");
-  std::printf("The crossing queries of the first table with each search forced (GlobalOptions::Search):\n"
-              "the corner graph with landmark bounds, and the interval search over the navigation mesh.\n\n");
-  std::printf("| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first | feasible %% | straight %% | nodes |\n");
+  std::printf(
+      "The crossing queries of the first table with each search forced (GlobalOptions::Search):\n"
+      "the corner graph with landmark bounds, and the interval search over the navigation mesh.\n\n");
+  std::printf(
+      "| layout | L | search | preprocess s | structures MB | peak RSS MB | query mean ms | median | p95 | max | first "
+      "| feasible %% | straight %% | nodes |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string name : {"hex1000", "uniform"}) {
     for (const auto search : {global::GlobalOptions::Search::Corners, global::GlobalOptions::Search::Intervals}) {
       global::GlobalOptions options;
       options.search = search;
       const std::size_t l = sizes.back();
-      print_or_fail(in_child([&] { return scale_row(name, l, queries, false, options); }, 600), name + " | " + std::to_string(l));
+      print_or_fail(in_child([&] { return scale_row(name, l, queries, false, options); }, 600),
+                    name + " | " + std::to_string(l));
     }
   }
 
   const std::size_t instances = quick ? 3 : 8;
   std::printf("\n## global against visibility at L = 1,000\n\n");
-  std::printf("Mean CPU ms per instance: one plan each (global's includes its preprocessing; each after\n"
-              "one untimed warm-up plan), and global's query alone on the network built beforehand. Ratios are visibility / global. Agree: same\n"
-              "status; length: the largest relative difference where both are feasible.\n\n");
-  std::printf("| layout | L | instances (feasible) | visibility ms | global plan ms | global query ms | plan ratio | query ratio | agree | length |\n");
+  std::printf(
+      "Mean CPU ms per instance: one plan each (global's includes its preprocessing; each after\n"
+      "one untimed warm-up plan), and global's query alone on the network built beforehand. Ratios are visibility / "
+      "global. Agree: same\n"
+      "status; length: the largest relative difference where both are feasible.\n\n");
+  std::printf(
+      "| layout | L | instances (feasible) | visibility ms | global plan ms | global query ms | plan ratio | query "
+      "ratio | agree | length |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string name : {"hex800", "hex1000", "uniform"}) {
     print_or_fail(versus_visibility_row(name, 1000, instances), name);
@@ -343,12 +357,15 @@ int main(int argc, char** argv) {
 
   const std::size_t seed_instances = quick ? 4 : 12;
   std::printf("\n## global against the paper's methods (L uniform stations in 3 km x 3 km, R = 500 m)\n\n");
-  std::printf("Instances feasible for global; mean CPU ms per plan (preprocessing included, after one\n"
-              "untimed warm-up plan of the same instance) of global, visibility, method2 (Q = 8) and\n"
-              "paper (branch and bound), each instance and method limited to 40 s; time\n"
-              "ratios to global; length above global's (mean / largest); and on how many instances\n"
-              "global's length is at most visibility's, method2's, paper's (within 1e-9 relative).\n\n");
-  std::printf("| L | instances | global ms | visibility ms | method2 ms | paper ms | visibility / global | method2 / global | paper / global | method2 above | paper above | global not longer |\n");
+  std::printf(
+      "Instances feasible for global; mean CPU ms per plan (preprocessing included, after one\n"
+      "untimed warm-up plan of the same instance) of global, visibility, method2 (Q = 8) and\n"
+      "paper (branch and bound), each instance and method limited to 40 s; time\n"
+      "ratios to global; length above global's (mean / largest); and on how many instances\n"
+      "global's length is at most visibility's, method2's, paper's (within 1e-9 relative).\n\n");
+  std::printf(
+      "| L | instances | global ms | visibility ms | method2 ms | paper ms | visibility / global | method2 / global | "
+      "paper / global | method2 above | paper above | global not longer |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t l : {10, 20, 30}) print_or_fail(versus_baselines_row(l, seed_instances), std::to_string(l));
   return 0;

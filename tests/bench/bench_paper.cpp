@@ -26,7 +26,9 @@ void BM_AlternatingIteration(benchmark::State& state) {
 }
 BENCHMARK(BM_AlternatingIteration)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMicrosecond);
 
-bool feasible(const core::Scenario& sc) { return core::AssociationGraph(sc).feasibility() == core::PlanStatus::Planned; }
+bool feasible(const core::Scenario& sc) {
+  return core::AssociationGraph(sc).feasibility() == core::PlanStatus::Planned;
+}
 
 // One pass over 64 seeded feasible instances per L: the distribution of plan times (the mean
 // alone hides the heavy tail of dense layouts, where many sequences tie).

@@ -27,7 +27,6 @@ namespace {
 using namespace cellfly;
 using geometry::Vec2;
 
-
 struct Fixture {
   core::SequenceProblem problem = bench::zigzag_chain20(7);
   core::paper::AlternatingResult planner = core::paper::alternate_handovers(problem);
@@ -129,8 +128,8 @@ double with_margin(const core::SequenceProblem& p, std::vector<Vec2> y) {
     const double term = c.dot(w);
     bound += term;
     magnitude += std::abs(term);
-    margin += c.norm() * 64.0 * u *
-              (w.norm() + lens.a.center.norm() + lens.a.radius + lens.b.center.norm() + lens.b.radius);
+    margin +=
+        c.norm() * 64.0 * u * (w.norm() + lens.a.center.norm() + lens.a.radius + lens.b.center.norm() + lens.b.radius);
   }
   margin += 4.0 * static_cast<double>(n_disks + 1) * u * magnitude;
   return bound - margin;

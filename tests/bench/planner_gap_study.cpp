@@ -76,14 +76,14 @@ Args parse_args(int argc, char** argv) {
 }
 
 struct Record {
-  bool chosen = false;      // the planner's own sequence (else a random feasible one)
-  std::size_t stations = 0; // L of the instance
+  bool chosen = false;       // the planner's own sequence (else a random feasible one)
+  std::size_t stations = 0;  // L of the instance
   std::uint64_t seed = 0;
   std::vector<int> sequence;
   double planner = 0.0;
   double ipopt = 0.0;
   double exact = 0.0;
-  double excess = 0.0;      // (planner - optimum) / optimum
+  double excess = 0.0;  // (planner - optimum) / optimum
   double solver_difference = 0.0;
 };
 
@@ -221,8 +221,8 @@ int main(int argc, char** argv) {
     const Record& r = records[gaps[k]];
     std::printf("  %zu stations [%s] of L=%zu seed %llu (%s): planner %.9f ipopt %.9f exact %.9f excess %.3e\n",
                 r.sequence.size(), sequence_text(r.sequence).c_str(), r.stations,
-                static_cast<unsigned long long>(r.seed), r.chosen ? "chosen" : "random", r.planner, r.ipopt,
-                r.exact, r.excess);
+                static_cast<unsigned long long>(r.seed), r.chosen ? "chosen" : "random", r.planner, r.ipopt, r.exact,
+                r.excess);
   }
 
   // The smallest reduced scenario (the sequence's stations in sequence order) on which

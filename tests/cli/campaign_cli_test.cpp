@@ -157,8 +157,8 @@ TEST_F(CampaignCommand, ConfigFileAndOptionsOverridingIt) {
 TEST_F(CampaignCommand, InterruptKeepsCompletedRows) {
   const std::string dir = (root_ / "big").string();
   const std::string log = (root_ / "big.log").string();
-  std::vector<std::string> argv_s{kExe, "campaign", "--instances", "1000000", "--stations", "8",
-                                  "--seed", "7", "--no-progress", "--out", dir};
+  std::vector<std::string> argv_s{kExe,     "campaign", "--instances",   "1000000", "--stations", "8",
+                                  "--seed", "7",        "--no-progress", "--out",   dir};
   std::vector<char*> argv;
   for (std::string& s : argv_s) argv.push_back(s.data());
   argv.push_back(nullptr);

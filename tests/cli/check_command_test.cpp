@@ -53,8 +53,8 @@ TEST(CheckCommand, StraightLineLeavesTheCoverage) {
   EXPECT_NE(svg.find("#ff00ff"), std::string::npos);  // the uncovered stretch is highlighted
   const auto xml = cellfly::testing::check_xml(svg);
   EXPECT_TRUE(xml.problem.empty()) << xml.problem;
-  EXPECT_GE(xml.count.at("circle"), 3);          // the three disks (and station dots)
-  EXPECT_GE(xml.count.at("polyline"), 3);        // the path, its uncovered stretch, the optimum
+  EXPECT_GE(xml.count.at("circle"), 3);    // the three disks (and station dots)
+  EXPECT_GE(xml.count.at("polyline"), 3);  // the path, its uncovered stretch, the optimum
   EXPECT_NE(r.err.find("feasible (exact): no"), std::string::npos);
 }
 
@@ -67,8 +67,8 @@ TEST(CheckCommand, OptimumIsProvedOnALargeNetworkThroughTheStationsWithinReach) 
   TempDir dir;
   std::string stations;
   for (int i = 0; i < 100; ++i) stations += (i ? ", [" : "[") + std::to_string(400 * i) + ", 0]";
-  const auto sc = dir.write("line.json", "{\"stations\": [" + stations +
-                                             "], \"radius\": 500, \"start\": [0, 0], \"goal\": [2000, 0]}");
+  const auto sc = dir.write(
+      "line.json", "{\"stations\": [" + stations + "], \"radius\": 500, \"start\": [0, 0], \"goal\": [2000, 0]}");
   const auto tr = dir.write("straight.csv", "x,y\n0,0\n2000,0\n");
   const CommandResult r = run_cellfly("check '" + sc.string() + "' '" + tr.string() + "' --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;

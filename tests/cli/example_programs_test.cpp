@@ -23,7 +23,8 @@ double reported(const std::string& output, const std::string& label) {
 // equal the optimum over all paths, with every certificate passing.
 TEST(ExamplePrograms, CertifyPlanAroundAHole) {
   const std::string exe = std::string(CELLFLY_BINARY_DIR) + "/examples/certify_plan";
-  const auto r = run_command(quoted(exe) + " " + quoted(std::string(CELLFLY_SOURCE_DIR) + "/examples/scenarios/hole.json"));
+  const auto r =
+      run_command(quoted(exe) + " " + quoted(std::string(CELLFLY_SOURCE_DIR) + "/examples/scenarios/hole.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const double planner = reported(r.output, "planner length");
   const double bound = reported(r.output, "proved lower bound");

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 TEST(GenerateCommand, WritesTheSeededNetworkAndItsQueries) {
   const TempDir dir;
   const fs::path file = dir.path() / "hex.json";
-  const auto r = run_cellfly("generate --layout hex --stations 300 --isd 900 --seed 7 --queries 20 --out '" +
-                             file.string() + "'");
+  const auto r =
+      run_cellfly("generate --layout hex --stations 300 --isd 900 --seed 7 --queries 20 --out '" + file.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("300 stations, 20 crossing queries"), std::string::npos) << r.out;
 
@@ -45,7 +45,10 @@ TEST(GenerateCommand, WritesTheSeededNetworkAndItsQueries) {
 
   // The same command gives the same file.
   const fs::path again = dir.path() / "again.json";
-  ASSERT_EQ(run_cellfly("generate --layout hex --stations 300 --isd 900 --seed 7 --queries 20 --out '" + again.string() + "'").exit_code, 0);
+  ASSERT_EQ(
+      run_cellfly("generate --layout hex --stations 300 --isd 900 --seed 7 --queries 20 --out '" + again.string() + "'")
+          .exit_code,
+      0);
   EXPECT_EQ(read_file(file), read_file(again));
 
   // And the file is a network `plan` answers every query of.
@@ -58,7 +61,10 @@ TEST(GenerateCommand, WritesTheSeededNetworkAndItsQueries) {
 TEST(GenerateCommand, MissionQueriesAndUniformBoxes) {
   const TempDir dir;
   const fs::path file = dir.path() / "u.json";
-  ASSERT_EQ(run_cellfly("generate --stations 800 --seed 3 --queries 15 --query-band 3000,6000 --out '" + file.string() + "'").exit_code, 0);
+  ASSERT_EQ(
+      run_cellfly("generate --stations 800 --seed 3 --queries 15 --query-band 3000,6000 --out '" + file.string() + "'")
+          .exit_code,
+      0);
   const core::Scenario sc = core::load_scenario(file);
   ASSERT_EQ(sc.queries.size(), 15U);
   for (const core::Query& q : sc.queries) {
@@ -72,7 +78,8 @@ TEST(GenerateCommand, MissionQueriesAndUniformBoxes) {
     EXPECT_LE(s.position.maxCoeff(), 20000.0);
   }
   const fs::path box = dir.path() / "box.json";
-  ASSERT_EQ(run_cellfly("generate --stations 100 --width 3000 --height 1000 --out '" + box.string() + "'").exit_code, 0);
+  ASSERT_EQ(run_cellfly("generate --stations 100 --width 3000 --height 1000 --out '" + box.string() + "'").exit_code,
+            0);
   for (const core::Station& s : core::load_scenario(box).stations) {
     EXPECT_LE(s.position.x(), 3000.0);
     EXPECT_LE(s.position.y(), 1000.0);

@@ -51,12 +51,14 @@ TEST(LinkOutputs, PlanVerifyAndCheckJsonCarryTheRadii) {
 
 TEST(LinkOutputs, LinkCommandPrintsTheBudget) {
   TempDir dir;
-  const auto sc = dir.write("l.json", R"({"link": {}, "stations": [[0, 0], {"x": 900, "y": 0, "link": {"snr_ref_db": 83}},
+  const auto sc =
+      dir.write("l.json", R"({"link": {}, "stations": [[0, 0], {"x": 900, "y": 0, "link": {"snr_ref_db": 83}},
       {"x": 1800, "y": 0, "radius": 300}], "start": [0, 0], "goal": [0, 0]})");
   const CommandResult text = run_cellfly("link '" + sc.string() + "'");
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("(3 stations, radii 300.0-711.9 m)"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("stations with their radius given directly (no link budget): 1"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("stations with their radius given directly (no link budget): 1"), std::string::npos)
+      << text.out;
   const CommandResult r = run_cellfly("link '" + sc.string() + "' --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json doc = json::parse(r.out);
@@ -84,8 +86,9 @@ TEST(LinkOutputs, MarginShrinksTheRadiiUntilTheNetworkSplits) {
   const auto plain = dir.write("p.json", R"({"radius": 500, "stations": [[0, 0]], "start": [0, 0], "goal": [0, 0]})");
   const CommandResult refused = run_cellfly("plan '" + plain.string() + "' --margin-db 3");
   EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_EQ(refused.err, "cellfly: error: " + plain.string() +
-                             ": an SNR margin of 3 dB needs a link budget, but g0 (stations[0]) has its radius given directly\n");
+  EXPECT_EQ(refused.err,
+            "cellfly: error: " + plain.string() +
+                ": an SNR margin of 3 dB needs a link budget, but g0 (stations[0]) has its radius given directly\n");
 }
 
 TEST(LinkOutputs, TimeseriesSamplesEverySecondAndEndsAtTheGoal) {
@@ -96,7 +99,8 @@ TEST(LinkOutputs, TimeseriesSamplesEverySecondAndEndsAtTheGoal) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = csv_rows(read_file(csv));
   ASSERT_EQ(rows.size(), 21u);  // header, t = 0..18 s, the goal at 1900 m / 100 m/s = 19 s
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "x", "y", "lon", "lat", "serving_station", "distance_m", "snr_db", "margin_db"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "x", "y", "lon", "lat", "serving_station", "distance_m", "snr_db",
+                                               "margin_db"}));
   for (std::size_t k = 0; k < 20; ++k) {
     const auto& row = rows[k + 1];
     ASSERT_EQ(row.size(), 9u);
@@ -121,7 +125,8 @@ TEST(LinkOutputs, TimeseriesSamplesEverySecondAndEndsAtTheGoal) {
 
 TEST(LinkOutputs, TimeseriesWithoutLinkBudgetsLeavesSnrEmpty) {
   TempDir dir;
-  const auto sc = dir.write("r.json", R"({"radius": 1, "stations": [[0, 0]], "start": [-0.5, 0], "goal": [0.5, 0], "uav": {"speed": 0.4}})");
+  const auto sc = dir.write(
+      "r.json", R"({"radius": 1, "stations": [[0, 0]], "start": [-0.5, 0], "goal": [0.5, 0], "uav": {"speed": 0.4}})");
   const auto csv = dir.path() / "ts.csv";
   const CommandResult r = run_cellfly("plan '" + sc.string() + "' --timeseries '" + csv.string() + "' --dt 0.5");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -19,7 +19,8 @@ const char* kPair = R"({"stations": [{"id": "A", "x": 0, "y": 0}, {"id": "B", "x
 const char* kZurich = R"({"coordinates": "lonlat", "radius": 500, "stations": [{"id": "west", "x": 8.5, "y": 47.3},
                           {"id": "east", "x": 8.51, "y": 47.3}], "start": [8.499, 47.3], "goal": [8.511, 47.3]})";
 // Components {A} and {B, C} 3 m apart; via D (2.5, 3) each hop is sqrt(15.25) - 2 = 1.905 m.
-const char* kGaps = R"({"stations": [{"id": "A", "x": 0, "y": 0}, {"id": "B", "x": 5, "y": 0}, {"id": "C", "x": 6, "y": 0},
+const char* kGaps =
+    R"({"stations": [{"id": "A", "x": 0, "y": 0}, {"id": "B", "x": 5, "y": 0}, {"id": "C", "x": 6, "y": 0},
                         {"id": "D", "x": 2.5, "y": 3}], "radius": 1, "start": [0, 0], "goal": [6, 0]})";
 
 std::vector<json> features_of(const json& doc, const std::string& what) {
@@ -34,7 +35,8 @@ TEST(MapOutputs, PlanGeoJsonHoldsTheJsonWaypoints) {
   TempDir dir;
   const auto scenario = dir.write("pair.json", kPair);
   const auto geo = dir.path() / "plan.geojson";
-  const CommandResult r = run_cellfly("plan '" + scenario.string() + "' --json - --geojson '" + geo.string() + "' --geojson-disks");
+  const CommandResult r =
+      run_cellfly("plan '" + scenario.string() + "' --json - --geojson '" + geo.string() + "' --geojson-disks");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json plan = json::parse(r.out);
   const json doc = json::parse(read_file(geo));
@@ -49,7 +51,8 @@ TEST(MapOutputs, PlanGeoJsonHoldsTheJsonWaypoints) {
   ASSERT_EQ(handovers.size(), 1u);
   EXPECT_EQ(handovers[0]["properties"]["from"], "A");
   EXPECT_EQ(handovers[0]["properties"]["to"], "B");
-  EXPECT_EQ(handovers[0]["geometry"]["coordinates"], json::array({plan["handovers"][0]["x"], plan["handovers"][0]["y"]}));
+  EXPECT_EQ(handovers[0]["geometry"]["coordinates"],
+            json::array({plan["handovers"][0]["x"], plan["handovers"][0]["y"]}));
   EXPECT_EQ(features_of(doc, "coverage").size(), 2u);
 }
 
@@ -84,15 +87,19 @@ TEST(MapOutputs, BadStartOrGoalExitsTwoWithOneLine) {
   EXPECT_EQ(error_of(p + "--goal '1, 2'"), "cellfly: error: --goal 1, 2: expected two numbers X,Y\n");
   EXPECT_EQ(error_of(p + "--start nan,0"), "cellfly: error: --start nan,0: the numbers must be finite\n");
   EXPECT_EQ(error_of(p + "--start 2e9,0"), "cellfly: error: --start 2e9,0: out of range (|x|, |y| <= 1e9 m)\n");
-  EXPECT_EQ(error_of(p + "--start 0,0 --queries q.json"), "cellfly: error: --start/--goal and --queries exclude each other\n");
+  EXPECT_EQ(error_of(p + "--start 0,0 --queries q.json"),
+            "cellfly: error: --start/--goal and --queries exclude each other\n");
   const std::string z = "plan '" + zurich.string() + "' ";
   EXPECT_EQ(error_of(z + "--goal 8.5,95"), "cellfly: error: --goal: latitude 95 is out of range (-90, 90)\n");
   EXPECT_EQ(error_of(z + "--goal 181,47"), "cellfly: error: --goal: longitude 181 is out of range [-180, 180]\n");
-  EXPECT_EQ(error_of(z + "--start 8.5").substr(0, 63), "cellfly: error: --start 8.5: expected two numbers X,Y (lon,lat)");
+  EXPECT_EQ(error_of(z + "--start 8.5").substr(0, 63),
+            "cellfly: error: --start 8.5: expected two numbers X,Y (lon,lat)");
   EXPECT_NE(error_of(z + "--start 30,47.3").find("one projection reaches 1000 km"), std::string::npos);
-  EXPECT_EQ(error_of("check '" + pair.string() + "' t.json --start x"), "cellfly: error: --start x: expected two numbers X,Y\n");
+  EXPECT_EQ(error_of("check '" + pair.string() + "' t.json --start x"),
+            "cellfly: error: --start x: expected two numbers X,Y\n");
   EXPECT_NE(error_of(p + "--geojson-disks").find("--geojson-disks requires --geojson"), std::string::npos);
-  EXPECT_EQ(error_of(p + "--json - --geojson -"), "cellfly: error: --json - and --geojson - cannot both write to stdout\n");
+  EXPECT_EQ(error_of(p + "--json - --geojson -"),
+            "cellfly: error: --json - and --geojson - cannot both write to stdout\n");
 }
 
 TEST(MapOutputs, LonLatScenarioPlansInMetresAndAnswersInLonLat) {
@@ -126,7 +133,8 @@ TEST(MapOutputs, LonLatScenarioPlansInMetresAndAnswersInLonLat) {
   EXPECT_EQ(features_of(doc, "handover")[0]["geometry"]["coordinates"], plan["handovers"][0]["lonlat"]);
 
   // The same mission given on the command line in lon,lat.
-  const CommandResult again = run_cellfly("plan '" + scenario.string() + "' --start 8.499,47.3 --goal 8.505,47.3 --json -");
+  const CommandResult again =
+      run_cellfly("plan '" + scenario.string() + "' --start 8.499,47.3 --goal 8.505,47.3 --json -");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NEAR(json::parse(again.out)["geodesic_length"].get<double>(), 0.5 * 907.55084, 1e-5);
 }
@@ -136,8 +144,8 @@ TEST(MapOutputs, CheckTakesALonLatTrajectoryAndWritesGeoJson) {
   const auto scenario = dir.write("zurich.json", kZurich);
   const auto trajectory = dir.write("t.json", R"({"waypoints": [[8.499, 47.3], [8.505, 47.3001], [8.511, 47.3]]})");
   const auto geo = dir.path() / "c.geojson";
-  const CommandResult r = run_cellfly("check '" + scenario.string() + "' '" + trajectory.string() + "' --json - --geojson '" +
-                                      geo.string() + "'");
+  const CommandResult r = run_cellfly("check '" + scenario.string() + "' '" + trajectory.string() +
+                                      "' --json - --geojson '" + geo.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json c = json::parse(r.out);
   EXPECT_TRUE(c["feasible"].get<bool>());
@@ -185,7 +193,8 @@ TEST(MapOutputs, UncoveredStartSaysTheNearestCoverage) {
   EXPECT_DOUBLE_EQ(doc["diagnosis"]["start"]["distance"].get<double>(), 3.0);
   EXPECT_EQ(doc["diagnosis"]["start"]["point"], json::array({0.0, -1.0}));
   EXPECT_TRUE(doc["diagnosis"]["goal"].is_null());
-  EXPECT_NE(r.err.find("start uncovered: 3.0 m from the coverage of A (nearest covered point (0, -1))"), std::string::npos);
+  EXPECT_NE(r.err.find("start uncovered: 3.0 m from the coverage of A (nearest covered point (0, -1))"),
+            std::string::npos);
 }
 
 TEST(MapOutputs, QueriesGetADiagnosisEach) {
@@ -205,7 +214,8 @@ TEST(MapOutputs, QueriesGetADiagnosisEach) {
 
 TEST(MapOutputs, BundledLonLatExamplePlans) {
   const std::string scenario = source_path("examples/scenarios/zurich_lonlat.json");
-  const CommandResult r = run_cellfly("plan '" + scenario + "' --method global --start 8.505,47.372 --goal 8.55,47.39 --json -");
+  const CommandResult r =
+      run_cellfly("plan '" + scenario + "' --method global --start 8.505,47.372 --goal 8.55,47.39 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json doc = json::parse(r.out);
   ASSERT_TRUE(doc["feasible"].get<bool>());

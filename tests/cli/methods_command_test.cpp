@@ -54,10 +54,12 @@ TEST(MisspeltArguments, UnknownOptionSuggestsTheNearOne) {
   CommandResult r = run_cellfly("plan '" + scenario + "' --tolernce 1e-9");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(line_count(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find("unknown option --tolernce for plan (did you mean \"--tolerance\"?)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown option --tolernce for plan (did you mean \"--tolerance\"?)"), std::string::npos)
+      << r.err;
   r = run_cellfly("campaign merge --outt x");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown option --outt for campaign merge (did you mean \"--out\"?)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown option --outt for campaign merge (did you mean \"--out\"?)"), std::string::npos)
+      << r.err;
   r = run_cellfly("plan '" + scenario + "' --method papr");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(line_count(r.err), 1u) << r.err;
@@ -74,8 +76,9 @@ TEST(MisspeltArguments, OutOfRangeValuesGetOneShortLine) {
   EXPECT_EQ(r.err, "cellfly: error: --q must be a whole number >= 1 and <= 2147483647, got 0\n");
   r = run_cellfly("plan '" + scenario + "' --method global --global-search corner");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "cellfly: error: --global-search must be auto, intervals or corners, got \"corner\" (did you "
-                   "mean \"corners\"?)\n");
+  EXPECT_EQ(r.err,
+            "cellfly: error: --global-search must be auto, intervals or corners, got \"corner\" (did you "
+            "mean \"corners\"?)\n");
   r = run_cellfly("campaign --radius -1 --out x");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_LT(r.err.size(), 120u) << r.err;  // no range printed up to the largest double

@@ -81,8 +81,8 @@ TEST(OutageCli, BadDurationsExitTwoWithOneLine) {
   const CommandResult other = run_cellfly("plan '" + sc.string() + "' --method paper --max-outage 3");
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.err.find("--max-outage needs --method outage"), std::string::npos) << other.err;
-  for (const std::string& outage : {R"({"max_duration_s": -2})", R"({"max_duration_s": "5"})", R"({"max_s": 5})",
-                                    R"([5])"}) {
+  for (const std::string& outage :
+       {R"({"max_duration_s": -2})", R"({"max_duration_s": "5"})", R"({"max_s": 5})", R"([5])"}) {
     const auto bad = dir.write("bad.json", bridge_scenario(outage));
     const CommandResult r = run_cellfly("plan '" + bad.string() + "'");
     EXPECT_EQ(r.exit_code, 2) << outage;

@@ -60,8 +60,8 @@ TEST(PlanCommand, WritesJsonAndSvgFiles) {
   const auto scenario = dir.write("two.json", kTwoDisks);
   const auto out_json = dir.path() / "r.json";
   const auto out_svg = dir.path() / "r.svg";
-  const CommandResult r =
-      run_cellfly("plan '" + scenario.string() + "' --json '" + out_json.string() + "' --svg '" + out_svg.string() + "'");
+  const CommandResult r = run_cellfly("plan '" + scenario.string() + "' --json '" + out_json.string() + "' --svg '" +
+                                      out_svg.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NEAR(json::parse(read_file(out_json))["length"].get<double>(), 2.5, 1e-12);
   const std::string svg = read_file(out_svg);
@@ -74,7 +74,8 @@ TEST(PlanCommand, WritesJsonAndSvgFiles) {
 
 TEST(PlanCommand, BadInputExitsTwoWithOneLineNamingTheFile) {
   TempDir dir;
-  const auto scenario = dir.write("bad.json", R"({"stations": [[0, 0]], "radius": -1, "start": [0, 0], "goal": [0, 0]})");
+  const auto scenario =
+      dir.write("bad.json", R"({"stations": [[0, 0]], "radius": -1, "start": [0, 0], "goal": [0, 0]})");
   const auto out_json = dir.path() / "never.json";
   const CommandResult r = run_cellfly("plan '" + scenario.string() + "' --json '" + out_json.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
@@ -94,9 +95,8 @@ TEST(PlanCommand, UnknownMethodIsBadInput) {
 
 TEST(DemoCommand, PlansTheBundledScenarioAndWritesOutputs) {
   TempDir dir;
-  const CommandResult r =
-      run_cellfly("demo --out '" + (dir.path() / "demo").string() + "' --scenario '" +
-                  source_path("examples/scenarios/default.json") + "'");
+  const CommandResult r = run_cellfly("demo --out '" + (dir.path() / "demo").string() + "' --scenario '" +
+                                      source_path("examples/scenarios/default.json") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json doc = json::parse(read_file(dir.path() / "demo" / "plan.json"));
   EXPECT_TRUE(doc["feasible"].get<bool>());

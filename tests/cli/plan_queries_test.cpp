@@ -68,8 +68,8 @@ json expect_each_equals_a_single_plan(const std::string& method, const std::stri
   TempDir dir;
   const auto scenario = dir.write("ell.json", std::string(kNetwork) + "}");
   const auto queries = dir.write("q.json", kQueries);
-  const CommandResult r =
-      run_cellfly("plan '" + scenario.string() + "' --method " + method + extra + " --queries '" + queries.string() + "' --json -");
+  const CommandResult r = run_cellfly("plan '" + scenario.string() + "' --method " + method + extra + " --queries '" +
+                                      queries.string() + "' --json -");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   if (r.exit_code != 0) return {};
   const json doc = json::parse(r.out);

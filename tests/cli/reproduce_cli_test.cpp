@@ -45,9 +45,9 @@ cellfly::test::CommandResult* ReproduceCommand::result_ = nullptr;
 
 TEST_F(ReproduceCommand, WritesEveryFigureAsWellFormedSvg) {
   ASSERT_EQ(result_->exit_code, 0) << result_->err;
-  for (const char* name : {"fig07_08_sequences.svg", "fig09_method2_paths.svg", "fig10_length_vs_q.svg",
-                           "fig11_iterations.svg", "fig12_all_methods.svg", "fig13_tradeoff.svg", "gap_ecdf.svg",
-                           "runtime_vs_l.svg"}) {
+  for (const char* name :
+       {"fig07_08_sequences.svg", "fig09_method2_paths.svg", "fig10_length_vs_q.svg", "fig11_iterations.svg",
+        "fig12_all_methods.svg", "fig13_tradeoff.svg", "gap_ecdf.svg", "runtime_vs_l.svg"}) {
     const std::string svg = read_file(dir_->path() / name);
     ASSERT_FALSE(svg.empty()) << name;
     const auto check = cellfly::testing::check_xml(svg);

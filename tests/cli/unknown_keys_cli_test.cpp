@@ -13,7 +13,8 @@ TEST(UnknownKeysCli, PlanWarnsAndStillPlans) {
   const auto sc = dir.write("m.json", kMisspelt);
   const CommandResult r = run_cellfly("plan '" + sc.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err, "cellfly: warning: " + sc.string() + ": unknown key \"vmax\" at uav.vmax (did you mean \"max_speed\"?)\n");
+  EXPECT_EQ(r.err,
+            "cellfly: warning: " + sc.string() + ": unknown key \"vmax\" at uav.vmax (did you mean \"max_speed\"?)\n");
   EXPECT_NE(r.out.find("feasible: yes"), std::string::npos) << r.out;
 }
 
@@ -23,7 +24,8 @@ TEST(UnknownKeysCli, StrictIsExitTwoWithTheSameLine) {
   for (const char* command : {"plan", "verify", "tradeoff"}) {
     const CommandResult r = run_cellfly(std::string(command) + " '" + sc.string() + "' --strict");
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
-    EXPECT_EQ(r.err, "cellfly: error: " + sc.string() + ": unknown key \"vmax\" at uav.vmax (did you mean \"max_speed\"?)\n")
+    EXPECT_EQ(r.err,
+              "cellfly: error: " + sc.string() + ": unknown key \"vmax\" at uav.vmax (did you mean \"max_speed\"?)\n")
         << command;
     EXPECT_TRUE(r.out.empty()) << command << ": " << r.out;
   }
@@ -31,7 +33,8 @@ TEST(UnknownKeysCli, StrictIsExitTwoWithTheSameLine) {
 
 TEST(UnknownKeysCli, StrictCheckRejectsAnUnknownTrajectoryKey) {
   TempDir dir;
-  const auto sc = dir.write("s.json", R"({"stations": [[0, 0], [1.5, 0]], "radius": 1, "start": [-0.5, 0], "goal": [2, 0]})");
+  const auto sc =
+      dir.write("s.json", R"({"stations": [[0, 0], [1.5, 0]], "radius": 1, "start": [-0.5, 0], "goal": [2, 0]})");
   const auto tr = dir.write("t.json", R"({"waypoints": [[-0.5, 0], [2, 0]], "time": [0, 1]})");
   const CommandResult warned = run_cellfly("check '" + sc.string() + "' '" + tr.string() + "'");
   EXPECT_EQ(warned.exit_code, 0) << warned.err;
@@ -44,11 +47,13 @@ TEST(UnknownKeysCli, StrictCheckRejectsAnUnknownTrajectoryKey) {
 
 TEST(UnknownKeysCli, QueriesFileKeysAreChecked) {
   TempDir dir;
-  const auto sc = dir.write("s.json", R"({"stations": [[0, 0], [1.5, 0]], "radius": 1, "start": [-0.5, 0], "goal": [2, 0]})");
+  const auto sc =
+      dir.write("s.json", R"({"stations": [[0, 0], [1.5, 0]], "radius": 1, "start": [-0.5, 0], "goal": [2, 0]})");
   const auto q = dir.write("q.json", R"([{"start": [-0.5, 0], "goal": [2, 0], "goals": [1, 0]}])");
   const CommandResult r = run_cellfly("plan '" + sc.string() + "' --queries '" + q.string() + "' --strict");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "cellfly: error: " + q.string() + ": unknown key \"goals\" at queries[0].goals (did you mean \"goal\"?)\n");
+  EXPECT_EQ(r.err,
+            "cellfly: error: " + q.string() + ": unknown key \"goals\" at queries[0].goals (did you mean \"goal\"?)\n");
 }
 
 }  // namespace

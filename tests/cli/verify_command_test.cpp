@@ -21,8 +21,8 @@ TEST(VerifyCommand, JsonReportOnTheBundledScenario) {
   ASSERT_TRUE(doc["feasible"].get<bool>());
   ASSERT_FALSE(doc["sequences"].empty());
   const json& s = doc["sequences"][0];
-  for (const char* key : {"sequence", "planner_length", "ipopt_length", "ipopt_status", "nlopt_length",
-                          "lower_bound", "certified_gap", "certificates", "verdict"}) {
+  for (const char* key : {"sequence", "planner_length", "ipopt_length", "ipopt_status", "nlopt_length", "lower_bound",
+                          "certified_gap", "certificates", "verdict"}) {
     EXPECT_TRUE(s.contains(key)) << key;
   }
   for (const char* key : {"handover_regions", "inside", "proposition1", "kkt"}) {
@@ -110,7 +110,8 @@ TEST(VerifyCommand, MethodOneVerifiesItsOwnPath) {
 }
 
 TEST(VerifyCommand, UnknownMethodIsRefusedWithOneLine) {
-  const CommandResult r = run_cellfly("verify '" + source_path("examples/scenarios/default.json") + "' --method nosuch");
+  const CommandResult r =
+      run_cellfly("verify '" + source_path("examples/scenarios/default.json") + "' --method nosuch");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("nosuch"), std::string::npos);

@@ -57,7 +57,8 @@ TEST(Method1, InfeasibleCases) {
   Method1Planner planner;
   EXPECT_EQ(planner.plan(make_scenario({{0.0, 0.0}}, 1.0, {3.0, 0.0}, {0.0, 0.0})).status, PlanStatus::StartUncovered);
   EXPECT_EQ(planner.plan(make_scenario({{0.0, 0.0}}, 1.0, {0.0, 0.0}, {3.0, 0.0})).status, PlanStatus::GoalUncovered);
-  EXPECT_EQ(planner.plan(make_scenario({{0.0, 0.0}, {2.1, 0.0}}, 1.0, {0.0, 0.0}, {2.1, 0.0})).status, PlanStatus::Disconnected);
+  EXPECT_EQ(planner.plan(make_scenario({{0.0, 0.0}, {2.1, 0.0}}, 1.0, {0.0, 0.0}, {2.1, 0.0})).status,
+            PlanStatus::Disconnected);
   const PlanResult same = planner.plan(make_scenario({{0.0, 0.0}}, 1.0, {0.2, 0.0}, {0.2, 0.0}));
   ASSERT_TRUE(same.feasible());
   EXPECT_EQ(same.length, 0.0);
@@ -91,8 +92,10 @@ TEST(Method2, LensPoints) {
 // Q = 3 on the lower corner (0.8,-0.6) is a vertex and the answer is the optimum 2 sqrt(0.73).
 TEST(Method2, CornerAppearsAtQThree) {
   const Scenario sc = make_scenario({{0.0, 0.0}, {1.6, 0.0}}, 1.0, {0.0, -0.9}, {1.6, -0.9});
-  for (int q : {1, 2}) EXPECT_NEAR(Method2Planner({.quantisation = q}).plan(sc).length, 2.0 * std::sqrt(1.45), 1e-12) << q;
-  for (int q : {3, 8}) EXPECT_NEAR(Method2Planner({.quantisation = q}).plan(sc).length, 2.0 * std::sqrt(0.73), 1e-12) << q;
+  for (int q : {1, 2})
+    EXPECT_NEAR(Method2Planner({.quantisation = q}).plan(sc).length, 2.0 * std::sqrt(1.45), 1e-12) << q;
+  for (int q : {3, 8})
+    EXPECT_NEAR(Method2Planner({.quantisation = q}).plan(sc).length, 2.0 * std::sqrt(0.73), 1e-12) << q;
 }
 
 // The straight line from (-0.5,-0.3) to (2,0.35) crosses the chord x = 0.75 of unit disks at
@@ -131,7 +134,8 @@ TEST(Method2, InfeasibleCases) {
   Method2Planner planner;
   EXPECT_EQ(planner.plan(make_scenario({{0.0, 0.0}}, 1.0, {3.0, 0.0}, {0.0, 0.0})).status, PlanStatus::StartUncovered);
   EXPECT_EQ(planner.plan(make_scenario({{0.0, 0.0}}, 1.0, {0.0, 0.0}, {3.0, 0.0})).status, PlanStatus::GoalUncovered);
-  EXPECT_EQ(planner.plan(make_scenario({{0.0, 0.0}, {2.1, 0.0}}, 1.0, {0.0, 0.0}, {2.1, 0.0})).status, PlanStatus::Disconnected);
+  EXPECT_EQ(planner.plan(make_scenario({{0.0, 0.0}, {2.1, 0.0}}, 1.0, {0.0, 0.0}, {2.1, 0.0})).status,
+            PlanStatus::Disconnected);
   // Tangent disks: the touching point is the only lens point, for every Q.
   const PlanResult t = planner.plan(make_scenario({{0.0, 0.0}, {2.0, 0.0}}, 1.0, {-0.5, 0.3}, {2.5, -0.3}));
   ASSERT_TRUE(t.feasible());
@@ -142,7 +146,8 @@ TEST(Method2, LimitsAndBadOptions) {
   EXPECT_THROW(Method2Planner({.quantisation = 0}), std::invalid_argument);
   const Scenario sc = make_scenario({{0.0, 0.0}, {1.5, 0.0}, {0.7, 1.0}}, 1.0, {0.0, 0.0}, {1.5, 0.0});
   EXPECT_THROW(Method2Planner({.quantisation = 1 << 30}).plan(sc), LimitError);
-  EXPECT_THROW(Method2Planner({.quantisation = 10000, .max_points = 20'000'000, .max_edges = 1'000'000}).plan(sc), LimitError);
+  EXPECT_THROW(Method2Planner({.quantisation = 10000, .max_points = 20'000'000, .max_edges = 1'000'000}).plan(sc),
+               LimitError);
   try {
     Method2Planner({.quantisation = 1 << 30}).plan(sc);
   } catch (const LimitError& e) {
@@ -159,7 +164,8 @@ struct HandLayout {
 std::vector<HandLayout> hand_layouts() {
   std::vector<HandLayout> out;
   std::vector<Vec2> ring;
-  for (int k = 0; k < 8; ++k) ring.emplace_back(2.0 * std::cos(k * std::numbers::pi / 4.0), 2.0 * std::sin(k * std::numbers::pi / 4.0));
+  for (int k = 0; k < 8; ++k)
+    ring.emplace_back(2.0 * std::cos(k * std::numbers::pi / 4.0), 2.0 * std::sin(k * std::numbers::pi / 4.0));
   const double s8 = std::sin(std::numbers::pi / 8.0);
   const double rho = 2.0 * std::cos(std::numbers::pi / 8.0) - std::sqrt(1.0 - 4.0 * s8 * s8);
   const Vec2 v2(rho * std::cos(5.0 * std::numbers::pi / 8.0), rho * std::sin(5.0 * std::numbers::pi / 8.0));
@@ -167,11 +173,14 @@ std::vector<HandLayout> hand_layouts() {
                  2.0 * (v2 - Vec2(-2.0, 0.0)).norm() + 2.0 * std::abs(v2.x())});
   out.push_back({"corridor", make_scenario({{0.0, 0.0}, {1.6, 0.0}, {1.6, 1.6}}, 1.0, {-0.9, 0.0}, {1.6, 2.5}),
                  2.0 * std::sqrt(3.25) + std::sqrt(0.08)});
-  out.push_back({"nested", with_radii({{0.0, 0.0}, {1.0, 0.0}, {3.2, 0.0}}, {2.0, 0.5, 1.5}, {-1.0, 0.0}, {4.0, 0.0}), 5.0});
+  out.push_back(
+      {"nested", with_radii({{0.0, 0.0}, {1.0, 0.0}, {3.2, 0.0}}, {2.0, 0.5, 1.5}, {-1.0, 0.0}, {4.0, 0.0}), 5.0});
   const Vec2 c(0.87, -std::sqrt(1.0 - 0.87 * 0.87));
-  out.push_back({"unequal-corner", with_radii({{0.0, 0.0}, {0.3, 0.0}, {1.5, 0.0}}, {1.0, 0.3, 0.8}, {0.0, -0.9}, {1.5, -0.7}),
+  out.push_back({"unequal-corner",
+                 with_radii({{0.0, 0.0}, {0.3, 0.0}, {1.5, 0.0}}, {1.0, 0.3, 0.8}, {0.0, -0.9}, {1.5, -0.7}),
                  (c - Vec2(0.0, -0.9)).norm() + (Vec2(1.5, -0.7) - c).norm()});
-  out.push_back({"tangent", make_scenario({{0.0, 0.0}, {2.0, 0.0}}, 1.0, {-0.5, 0.3}, {2.5, -0.3}), 2.0 * std::sqrt(2.34)});
+  out.push_back(
+      {"tangent", make_scenario({{0.0, 0.0}, {2.0, 0.0}}, 1.0, {-0.5, 0.3}, {2.5, -0.3}), 2.0 * std::sqrt(2.34)});
   out.push_back({"on-boundary", make_scenario({{0.0, 0.0}, {1.5, 0.0}}, 1.0, {-1.0, 0.0}, {2.5, 0.0}), 3.5});
   out.push_back({"start-is-goal", make_scenario({{0.0, 0.0}, {1.5, 0.0}}, 1.0, {1.2, 0.1}, {1.2, 0.1}), 0.0});
   return out;
@@ -206,7 +215,8 @@ TEST(Registry, BaselinesByName) {
   for (const char* name : {"visibility", "method1", "method2"}) {
     const auto planner = make_planner(name);
     EXPECT_EQ(planner->name(), name);
-    EXPECT_NEAR(planner->plan(make_scenario({{0.0, 0.0}, {1.5, 0.0}}, 1.0, {-0.5, 0.0}, {2.0, 0.0})).length, 2.5, 1e-12);
+    EXPECT_NEAR(planner->plan(make_scenario({{0.0, 0.0}, {1.5, 0.0}}, 1.0, {-0.5, 0.0}, {2.0, 0.0})).length, 2.5,
+                1e-12);
   }
   MethodParameters o;
   o.set("quantisation", 1LL);

@@ -202,7 +202,8 @@ namespace {
 // Opposite corners of the loader's range with the smallest radius: the overlap grid has
 // 1e12 cells per axis, and its hash must not overflow (a finding of the UBSan build).
 TEST(EdgeCases, GridAtTheCoordinateLimits) {
-  const Scenario sc = make_scenario({{1e9, 1e9}, {-1e9, -1e9}, {1e9, 1e9 - 1.5e-3}}, 1e-3, {1e9, 1e9}, {1e9, 1e9 - 2e-3});
+  const Scenario sc =
+      make_scenario({{1e9, 1e9}, {-1e9, -1e9}, {1e9, 1e9 - 1.5e-3}}, 1e-3, {1e9, 1e9}, {1e9, 1e9 - 2e-3});
   const AssociationGraph g(sc);
   EXPECT_EQ(g.neighbours(0), (std::vector<int>{2}));
   EXPECT_TRUE(g.neighbours(1).empty());

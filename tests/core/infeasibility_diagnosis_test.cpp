@@ -77,8 +77,9 @@ TEST(InfeasibilityDiagnosis, DirectGapWhenItIsTheLeast) {
   EXPECT_EQ(d.bottleneck->from_point, Vec2(1.0, 0.0));
   EXPECT_EQ(d.bottleneck->to_point, Vec2(3.0, 0.0));
   EXPECT_EQ(d.outages.size(), 1u);
-  EXPECT_EQ(diagnosis_text(d, sc),
-            "least outage to connect start and goal: 2.0 m, between g0 at (1, 0) and g1 at (3, 0) (1 gap on the way)\n");
+  EXPECT_EQ(
+      diagnosis_text(d, sc),
+      "least outage to connect start and goal: 2.0 m, between g0 at (1, 0) and g1 at (3, 0) (1 gap on the way)\n");
 }
 
 TEST(InfeasibilityDiagnosis, OverlappingDisksFormOneComponent) {

@@ -57,9 +57,11 @@ TEST(AerialChannel, RmaAvAt30mAnd1km) {
   // d1 = max(1350.8 log10 30 - 1602, 18) = 393.29539; p1 = max(15021 log10 30 - 16053, 1000) = 6134.83837;
   // P_LOS = 0.393295 + exp(-0.163003) (1 - 0.393295) = 0.908744.
   EXPECT_NEAR(los_probability(Channel::RmaAv, 1000.0, 30.0), 0.908744, 1e-6);
-  // PL_LOS = max(23.9 - 1.8 log10 30, 20) log10 d3D + 20 log10(40 pi 2 / 3) = 21.24116 * 3.00001 + 38.46237 = 102.18603 dB.
+  // PL_LOS = max(23.9 - 1.8 log10 30, 20) log10 d3D + 20 log10(40 pi 2 / 3) = 21.24116 * 3.00001 + 38.46237 = 102.18603
+  // dB.
   EXPECT_NEAR(los_path_loss_db(Channel::RmaAv, 1000.0125, 30.0, 2.0), 102.18603, 1e-5);
-  // PL_NLOS = max(PL_LOS, -12 + (35 - 5.3 log10 30) log10 d3D + 38.46237) = -12 + 27.17128 * 3.00001 + 38.46237 = 107.97629 dB.
+  // PL_NLOS = max(PL_LOS, -12 + (35 - 5.3 log10 30) log10 d3D + 38.46237) = -12 + 27.17128 * 3.00001 + 38.46237 =
+  // 107.97629 dB.
   EXPECT_NEAR(nlos_path_loss_db(Channel::RmaAv, 1000.0125, 30.0, 2.0), 107.97629, 1e-5);
   // sigma_LOS = 4.2 exp(-0.0046 * 30) = 3.65861 dB.
   EXPECT_NEAR(los_shadow_sigma_db(Channel::RmaAv, 30.0), 3.65861, 1e-5);
@@ -85,9 +87,9 @@ TEST(AerialChannel, UmiAvAt60mAnd300m) {
 TEST(AerialChannel, HeightRangesAreTheReports) {
   EXPECT_FALSE(height_error(Channel::UmaAv, 22.6).has_value());
   EXPECT_FALSE(height_error(Channel::UmaAv, 300.0).has_value());
-  EXPECT_TRUE(height_error(Channel::UmaAv, 22.5).has_value());   // (22.5, 300]
+  EXPECT_TRUE(height_error(Channel::UmaAv, 22.5).has_value());  // (22.5, 300]
   EXPECT_TRUE(height_error(Channel::UmaAv, 300.5).has_value());
-  EXPECT_TRUE(height_error(Channel::RmaAv, 10.0).has_value());   // (10, 300]
+  EXPECT_TRUE(height_error(Channel::RmaAv, 10.0).has_value());  // (10, 300]
   EXPECT_FALSE(height_error(Channel::RmaAv, 10.5).has_value());
   EXPECT_FALSE(height_error(Channel::FreeSpace, 5000.0).has_value());
   EXPECT_EQ(max_horizontal_distance(Channel::RmaAv), 10'000.0);
@@ -167,8 +169,9 @@ TEST(StationLinks, EachStationKeepsItsResolvedBudget) {
 }
 
 TEST(StationLinks, MarginShrinksEveryBudgetsRadius) {
-  Scenario sc = parse_scenario(std::string("{\"link\": {},") +
-                               R"("stations": [[0, 0], {"x": 900, "y": 0, "link": {"snr_ref_db": 83}}], "start": [0, 0], "goal": [900, 0]})");
+  Scenario sc = parse_scenario(
+      std::string("{\"link\": {},") +
+      R"("stations": [[0, 0], {"x": 900, "y": 0, "link": {"snr_ref_db": 83}}], "start": [0, 0], "goal": [900, 0]})");
   set_link_margin(sc, 3.0, "m.json");
   EXPECT_NEAR(sc.stations[0].radius, 350.4550, 1e-4);
   // sqrt(10^5.41 - 6006.25) = 501.0323 m: 3 dB more power, 3 dB margin.
@@ -184,7 +187,9 @@ TEST(StationLinks, MarginNeedsABudget) {
     set_link_margin(sc, 3.0, "m.json");
     FAIL();
   } catch (const ScenarioError& e) {
-    EXPECT_STREQ(e.what(), "m.json: an SNR margin of 3 dB needs a link budget, but g0 (stations[0]) has its radius given directly");
+    EXPECT_STREQ(
+        e.what(),
+        "m.json: an SNR margin of 3 dB needs a link budget, but g0 (stations[0]) has its radius given directly");
   }
 }
 
@@ -193,13 +198,15 @@ TEST(StationLinks, ScenarioMarginAndThreeGppModel) {
       "tx_power_dbm": 46, "coverage_probability": 0.95}, "stations": [[0, 0]], "start": [0, 0], "goal": [0, 0]})");
   EXPECT_NEAR(sc.stations[0].radius, 530.2315, 1e-3);  // AerialBudget.RadiusIsWhere...
   EXPECT_NEAR(sc.links[0].snr_ref_db, 102.53763, 1e-5);
-  const Scenario margin = parse_scenario(R"({"link": {"margin_db": 3}, "stations": [[0, 0]], "start": [0, 0], "goal": [0, 0]})");
+  const Scenario margin =
+      parse_scenario(R"({"link": {"margin_db": 3}, "stations": [[0, 0]], "start": [0, 0], "goal": [0, 0]})");
   EXPECT_NEAR(margin.stations[0].radius, 350.4550, 1e-4);
 }
 
 std::string error_of(const std::string& link) {
   try {
-    (void)parse_scenario("{\"link\": " + link + R"(, "stations": [[0, 0]], "start": [0, 0], "goal": [0, 0]})", "l.json");
+    (void)parse_scenario("{\"link\": " + link + R"(, "stations": [[0, 0]], "start": [0, 0], "goal": [0, 0]})",
+                         "l.json");
   } catch (const ScenarioError& e) {
     return e.what();
   }
@@ -207,10 +214,11 @@ std::string error_of(const std::string& link) {
 }
 
 TEST(StationLinks, OutOfRangeInputIsRejectedWithAMessage) {
-  EXPECT_EQ(error_of(R"({"model": "uma-av", "uav_altitude": 15})"),
-            "l.json: link: link.model \"uma-av\" is defined for UAV heights 22.5 m < uav_altitude <= 300 m (TR 36.777 "
-            "Table B-2), got 15 m; below that the report uses the terrestrial UMa model of TR 38.901, which cellfly does "
-            "not implement");
+  EXPECT_EQ(
+      error_of(R"({"model": "uma-av", "uav_altitude": 15})"),
+      "l.json: link: link.model \"uma-av\" is defined for UAV heights 22.5 m < uav_altitude <= 300 m (TR 36.777 "
+      "Table B-2), got 15 m; below that the report uses the terrestrial UMa model of TR 38.901, which cellfly does "
+      "not implement");
   EXPECT_EQ(error_of(R"({"model": "rma-av", "uav_altitude": 400})"),
             "l.json: link: link.model \"rma-av\" is defined for UAV heights 10 m < uav_altitude <= 300 m (TR 36.777 "
             "Table B-2), got 400 m");
@@ -218,9 +226,10 @@ TEST(StationLinks, OutOfRangeInputIsRejectedWithAMessage) {
             "l.json: link.model must be one of \"free-space\", \"rma-av\", \"uma-av\", \"umi-av\", got \"hata\"");
   EXPECT_EQ(error_of(R"({"coverage_probability": 1.5, "model": "umi-av", "uav_altitude": 60})"),
             "l.json: link.coverage_probability must be in (0, 1), got 1.5");
-  EXPECT_EQ(error_of(R"({"coverage_probability": 0.9})"),
-            "l.json: link.coverage_probability applies to the 3GPP models (rma-av, uma-av, umi-av); the free-space model "
-            "has no fading");
+  EXPECT_EQ(
+      error_of(R"({"coverage_probability": 0.9})"),
+      "l.json: link.coverage_probability applies to the 3GPP models (rma-av, uma-av, umi-av); the free-space model "
+      "has no fading");
   EXPECT_EQ(error_of(R"({"snr_ref_db": 80, "tx_power_dbm": 46})"),
             "l.json: link: give either snr_ref_db or the transmit budget (tx_power_dbm, antenna_gain_dbi, "
             "noise_figure_db, bandwidth_mhz), not both");
@@ -235,7 +244,8 @@ TEST(StationLinks, OutOfRangeInputIsRejectedWithAMessage) {
 
 TEST(StationLinks, AStationCannotGiveBothRadiusAndLink) {
   try {
-    (void)parse_scenario(R"({"stations": [{"x": 0, "y": 0, "radius": 5, "link": {}}], "start": [0, 0], "goal": [0, 0]})", "s.json");
+    (void)parse_scenario(
+        R"({"stations": [{"x": 0, "y": 0, "radius": 5, "link": {}}], "start": [0, 0], "goal": [0, 0]})", "s.json");
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "s.json: stations[0]: give either \"radius\" or \"link\", not both");

@@ -25,9 +25,9 @@ std::string error_of(const std::function<void()>& f) {
 TEST(NearestName, EditDistanceCountsSingleEdits) {
   EXPECT_EQ(edit_distance("", ""), 0u);
   EXPECT_EQ(edit_distance("abc", ""), 3u);
-  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);  // k->s, e->i, +g
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);       // k->s, e->i, +g
   EXPECT_EQ(edit_distance("tolernace", "tolerance"), 1u);  // one transposition
-  EXPECT_EQ(edit_distance("Radius", "radius"), 0u);  // case folded
+  EXPECT_EQ(edit_distance("Radius", "radius"), 0u);        // case folded
   EXPECT_EQ(edit_distance("r", "radius"), 5u);
 }
 
@@ -60,8 +60,9 @@ TEST(MethodTable, EveryMethodHasAUniqueNameAndValidDefaults) {
     }
   }
   for (const ParameterSpec& p : all_parameters()) EXPECT_TRUE(flags.insert(p.cli_flag()).second) << p.cli_flag();
-  EXPECT_EQ(error_of([] { (void)method_description("papr"); }),
-            "unknown method \"papr\" (did you mean \"paper\"?) (known: paper, visibility, method1, method2, global, outage)");
+  EXPECT_EQ(
+      error_of([] { (void)method_description("papr"); }),
+      "unknown method \"papr\" (did you mean \"paper\"?) (known: paper, visibility, method1, method2, global, outage)");
 }
 
 TEST(MethodTable, FlagsFollowTheNamesUnlessGiven) {
@@ -98,9 +99,11 @@ TEST(MethodParameters, ChecksKindAndRangeAndKeepsDefaults) {
             "branch_and_bound must be on or off (true or false), got yes");
   EXPECT_EQ(error_of([&] { p.set("global_search", std::string("Corners")); }),
             "global_search must be auto, intervals or corners, got \"Corners\" (did you mean \"corners\"?)");
-  EXPECT_EQ(error_of([&] { p.set("quantisaton", 2LL); }).rfind(
-                "unknown method parameter \"quantisaton\" (did you mean \"quantisation\"?) (known: tolerance, ", 0),
-            0u);
+  EXPECT_EQ(
+      error_of([&] {
+        p.set("quantisaton", 2LL);
+      }).rfind("unknown method parameter \"quantisaton\" (did you mean \"quantisation\"?) (known: tolerance, ", 0),
+      0u);
   EXPECT_EQ(p.count("quantisation"), 5);  // a refused value leaves the old one
 }
 

@@ -22,7 +22,7 @@ TEST(NudgeIntoServingDisks, MovesACornerOneUlpOutsideIntoBothDisks) {
   EXPECT_TRUE(geometry::in_closed_disk_exactly(points[1], disks[0]));
   EXPECT_TRUE(geometry::in_closed_disk_exactly(points[1], disks[1]));
   EXPECT_LT((points[1] - corner).norm(), 1e-14);  // the least move: ulps
-  EXPECT_EQ(points.front(), Vec2(-0.5, 0.0));  // the ends stay as given
+  EXPECT_EQ(points.front(), Vec2(-0.5, 0.0));     // the ends stay as given
   EXPECT_EQ(points.back(), Vec2(1.5, 0.0));
 }
 

@@ -55,12 +55,13 @@ struct InstanceSpec {
   bool unequal;
   bool free_endpoints;  // start and goal anywhere in the box, possibly uncovered
   double radius;
-  double isd = 800.0;   // hex inter-site distance (near 2 R: nearly tangent neighbours)
+  double isd = 800.0;  // hex inter-site distance (near 2 R: nearly tangent neighbours)
 };
 
 void showValue(const InstanceSpec& s, std::ostream& os) {
-  os << "{seed " << s.seed << ", L " << s.stations << (s.hex ? ", hex" : ", uniform") << (s.unequal ? ", unequal radii" : "")
-     << (s.free_endpoints ? ", free endpoints" : "") << ", R " << s.radius << "}";
+  os << "{seed " << s.seed << ", L " << s.stations << (s.hex ? ", hex" : ", uniform")
+     << (s.unequal ? ", unequal radii" : "") << (s.free_endpoints ? ", free endpoints" : "") << ", R " << s.radius
+     << "}";
 }
 
 Scenario make_instance(const InstanceSpec& spec) {
@@ -83,11 +84,10 @@ Scenario make_instance(const InstanceSpec& spec) {
 }
 
 rc::Gen<InstanceSpec> instances(std::size_t min_stations, std::size_t max_stations) {
-  return rc::gen::construct<InstanceSpec>(rc::gen::inRange<std::uint64_t>(1, 1'000'000'000),
-                                          rc::gen::inRange<std::size_t>(min_stations, max_stations + 1),
-                                          rc::gen::arbitrary<bool>(), rc::gen::arbitrary<bool>(),
-                                          rc::gen::weightedElement<bool>({{4, false}, {1, true}}),
-                                          rc::gen::element(300.0, 400.0, 500.0));
+  return rc::gen::construct<InstanceSpec>(
+      rc::gen::inRange<std::uint64_t>(1, 1'000'000'000), rc::gen::inRange<std::size_t>(min_stations, max_stations + 1),
+      rc::gen::arbitrary<bool>(), rc::gen::arbitrary<bool>(), rc::gen::weightedElement<bool>({{4, false}, {1, true}}),
+      rc::gen::element(300.0, 400.0, 500.0));
 }
 
 // Points within tolerance of a disk count as inside it, so a method may be shorter than the
@@ -163,7 +163,8 @@ TEST(OptimumAgreement, BestSequenceEqualsTheUnionOptimumExhaustively) {
         double least = std::numeric_limits<double>::infinity();
         for (const paper::EvaluatedSequence& e : every.evaluated) {
           const auto exact = sequence_exact::solve_sequence_exactly(make_sequence_problem(sc, e.sequence));
-          RC_LOG() << "sequence of " << e.sequence.size() << ": length " << exact.length << " bound " << exact.lower_bound << "\n";
+          RC_LOG() << "sequence of " << e.sequence.size() << ": length " << exact.length << " bound "
+                   << exact.lower_bound << "\n";
           RC_ASSERT(exact.length - exact.lower_bound <= 1e-8 * exact.length);
           least = std::min(least, exact.length);
         }
@@ -221,9 +222,10 @@ TEST(OptimumAgreement, PaperPlannerAgainstTheOptimum) {
                 spec.unequal ? " (unequal radii)" : "", p.length, best.length, 100.0 * (p.length / best.length - 1.0),
                 own, iteration_short ? "iteration stopped short" : "search kept a worse sequence");
   }
-  std::printf("paper == optimum (1e-6) on %d of %d feasible instances; longer: %d iteration, %d sequence; "
-              "above 1e-9: %d; largest relative excess %.3g\n",
-              equal, total, iteration, sequence, above_1e9, worst);
+  std::printf(
+      "paper == optimum (1e-6) on %d of %d feasible instances; longer: %d iteration, %d sequence; "
+      "above 1e-9: %d; largest relative excess %.3g\n",
+      equal, total, iteration, sequence, above_1e9, worst);
   EXPECT_GT(total, 40);
   EXPECT_GE(equal, total / 2);
 }

@@ -116,7 +116,8 @@ RC_GTEST_PROP(PaperProperties, OptimumFloorKeepsTheAnswer, ()) {
 
 RC_GTEST_PROP(PaperProperties, AssociationGraphMatchesAllPairs, ()) {
   const auto stations = *rc::gen::inRange<std::size_t>(1, 40);
-  const Scenario sc = random_instance(stations, *rc::gen::inRange<std::uint64_t>(0, 1ULL << 62), *rc::gen::arbitrary<bool>());
+  const Scenario sc =
+      random_instance(stations, *rc::gen::inRange<std::uint64_t>(0, 1ULL << 62), *rc::gen::arbitrary<bool>());
   const AssociationGraph g(sc);
   for (std::size_t i = 0; i < stations; ++i) {
     std::vector<int> expected;

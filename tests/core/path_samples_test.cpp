@@ -68,7 +68,8 @@ TEST(PathSamples, RejectsABadStepAndAnInfeasiblePlan) {
   fill_path(plan, sc, {0}, {{0, 0}, {2, 0}});
   EXPECT_THROW((void)sample_path(sc, plan, 1.0, 0.0), std::invalid_argument);
   EXPECT_THROW((void)sample_path(sc, plan, 1.0, 1e-9), std::invalid_argument);  // 2e9 samples
-  EXPECT_THROW((void)sample_path(sc, infeasible_result(PlanStatus::Disconnected, "x"), 1.0, 1.0), std::invalid_argument);
+  EXPECT_THROW((void)sample_path(sc, infeasible_result(PlanStatus::Disconnected, "x"), 1.0, 1.0),
+               std::invalid_argument);
 }
 
 TEST(TimeseriesCsv, SnrFromTheStationsBudgetAndLonLatFromTheHook) {
@@ -77,9 +78,12 @@ TEST(TimeseriesCsv, SnrFromTheStationsBudgetAndLonLatFromTheHook) {
   sc.stations[0].link = 0;
   const std::vector<PathSample> s{{0.0, {300, 400}, 0, 500.0}};
   // snr = 80 - 10 log10(500^2 + 77.5^2) = 80 - 10 log10(256006.25) = 80 - 54.082506 = 25.917494 dB.
-  const std::string csv = timeseries_csv(sc, s, [](const Vec2& p) { return std::array<double, 2>{p.x() / 10, p.y() / 10}; });
-  EXPECT_EQ(csv, "t,x,y,lon,lat,serving_station,distance_m,snr_db,margin_db\n"
-                 "0,300,400,30,40,g0,500,25.9174943192,0.0174943192495\n");
+  const std::string csv = timeseries_csv(sc, s, [](const Vec2& p) {
+    return std::array<double, 2>{p.x() / 10, p.y() / 10};
+  });
+  EXPECT_EQ(csv,
+            "t,x,y,lon,lat,serving_station,distance_m,snr_db,margin_db\n"
+            "0,300,400,30,40,g0,500,25.9174943192,0.0174943192495\n");
   sc.stations[0].link = -1;
   EXPECT_EQ(timeseries_csv(sc, s), "t,x,y,lon,lat,serving_station,distance_m,snr_db,margin_db\n0,300,400,,,g0,500,,\n");
 }

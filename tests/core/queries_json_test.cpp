@@ -32,12 +32,14 @@ TEST(QueriesJson, BadFilesGiveOneLineNamingTheFile) {
   EXPECT_EQ(message_of("[]"), "q.json: queries is empty: at least one query is needed");
   EXPECT_EQ(message_of("[3]"), R"(q.json: queries[0] must be an object with "start" and "goal", got number)");
   EXPECT_EQ(message_of(R"([{"goal": [1, 0]}])"), R"(q.json: queries[0] has no "start")");
-  EXPECT_EQ(message_of(R"([{"start": [0, 0], "goal": [1]}])"), "q.json: queries[0].goal must be [x, y], got an array of 1");
+  EXPECT_EQ(message_of(R"([{"start": [0, 0], "goal": [1]}])"),
+            "q.json: queries[0].goal must be [x, y], got an array of 1");
   EXPECT_EQ(message_of(R"([{"start": [0, null], "goal": [1, 0]}])"),
             "q.json: queries[0].start[1] must be a number, got null (NaN and infinite values are not allowed)");
   EXPECT_EQ(message_of(R"([{"start": [0, 0], "goal": [2e9, 0]}])"),
             "q.json: queries[0].goal[0] = 2e+09 is out of range (|x| <= 1e9 m)");
-  EXPECT_EQ(message_of("[{").rfind("q.json: not valid JSON: parse error at line 1, column 3: ", 0), 0u) << message_of("[{");
+  EXPECT_EQ(message_of("[{").rfind("q.json: not valid JSON: parse error at line 1, column 3: ", 0), 0u)
+      << message_of("[{");
 }
 
 TEST(QueriesJson, MissingFileIsNamed) {

@@ -42,22 +42,28 @@ INSTANTIATE_TEST_SUITE_P(Loader, ScenarioErrorTable, ::testing::ValuesIn(cellfly
 // The table's cases differ from a valid file only in the one thing they test: the valid
 // neighbours load.
 TEST(ScenarioErrors, ValidNeighboursLoad) {
-  const Scenario sc = parse_scenario(cellfly::testing::with_stations(R"("radius": 500, "start": [0, 0], "goal": [800, 0])"));
+  const Scenario sc =
+      parse_scenario(cellfly::testing::with_stations(R"("radius": 500, "start": [0, 0], "goal": [800, 0])"));
   ASSERT_EQ(sc.stations.size(), 2u);
   EXPECT_EQ(sc.stations[1].id, "g1");
   EXPECT_DOUBLE_EQ(sc.stations[1].radius, 500.0);
-  const Scenario linked = parse_scenario(cellfly::testing::with_stations(R"("link": {}, "start": [0, 0], "goal": [800, 0])"));
+  const Scenario linked =
+      parse_scenario(cellfly::testing::with_stations(R"("link": {}, "start": [0, 0], "goal": [800, 0])"));
   // Default budget: sqrt(10^5.41 - 77.5^2) = sqrt(257039.58 - 6006.25) = 501.03 m.
   EXPECT_NEAR(linked.stations[0].radius, 501.03, 0.01);
   // Limits are inclusive.
-  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[1e9, -1e9]], "radius": 1e9, "start": [1e9, -1e9], "goal": [1e9, -1e9]})"));
+  EXPECT_NO_THROW(
+      (void)parse_scenario(R"({"stations": [[1e9, -1e9]], "radius": 1e9, "start": [1e9, -1e9], "goal": [1e9, -1e9]})"));
   EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[0, 0]], "radius": 1e-3, "start": [0, 0], "goal": [0, 0]})"));
   // Precision: a 1 m disk has a 2e-9 m tolerance. Doubles are 2^-31 = 4.7e-10 m apart at
   // 4e6 m (accepted) and 2^-29 = 1.9e-9 m at 1e7 m, more than half the tolerance (refused).
-  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[4e6, 0]], "radius": 1, "start": [4e6, 0], "goal": [4e6, 0]})"));
-  EXPECT_THROW((void)parse_scenario(R"({"stations": [[1e7, 0]], "radius": 1, "start": [1e7, 0], "goal": [1e7, 0]})"), ScenarioError);
+  EXPECT_NO_THROW(
+      (void)parse_scenario(R"({"stations": [[4e6, 0]], "radius": 1, "start": [4e6, 0], "goal": [4e6, 0]})"));
+  EXPECT_THROW((void)parse_scenario(R"({"stations": [[1e7, 0]], "radius": 1, "start": [1e7, 0], "goal": [1e7, 0]})"),
+               ScenarioError);
   // UTM-like coordinates with 20 m cells: 5e6 m northings, step 2^-30 = 9.3e-10 m, tolerance 2.1e-8 m.
-  EXPECT_NO_THROW((void)parse_scenario(R"({"stations": [[6e5, 5e6]], "radius": 20, "start": [6e5, 5e6], "goal": [6e5, 5e6]})"));
+  EXPECT_NO_THROW(
+      (void)parse_scenario(R"({"stations": [[6e5, 5e6]], "radius": 20, "start": [6e5, 5e6], "goal": [6e5, 5e6]})"));
   // Ids are compared as given: "a" and "A" are different stations.
   EXPECT_NO_THROW((void)parse_scenario(
       R"({"stations": [{"id": "a", "x": 0, "y": 0}, {"id": "A", "x": 1, "y": 0}], "radius": 5, "start": [0, 0], "goal": [1, 0]})"));

@@ -150,7 +150,8 @@ TEST(SequenceExact, RandomSequencesBetweenPaperAndGlobalOptimum) {
         const SequenceOptimum exact = solve_sequence_exactly(p);
         RC_ASSERT(exact.length - exact.lower_bound <= 1e-8 * exact.length);
         RC_ASSERT(std::abs(exact.length - polyline_length(exact.points)) <= 1e-9 * exact.length + 1e-12);
-        for (std::size_t n = 1; n < p.disks.size(); ++n) RC_ASSERT((geometry::Lens{p.disks[n - 1], p.disks[n]}.contains(exact.points[n])));
+        for (std::size_t n = 1; n < p.disks.size(); ++n)
+          RC_ASSERT((geometry::Lens{p.disks[n - 1], p.disks[n]}.contains(exact.points[n])));
         // Points within tolerance of a disk count as inside it, so other methods may be
         // shorter by up to twice the tolerance per handover point.
         const double slack = 2.0 * static_cast<double>(p.disks.size()) * geometry::slack(700.0) + 1e-9 * exact.length;

@@ -96,7 +96,8 @@ TEST(VisibilityPlanner, CorridorOfLensCorners) {
 // axis |x|^2 - 4 = |x - 3.2|^2 - 2.25, x = 11.99 / 6.4.
 TEST(VisibilityPlanner, UnequalRadiiWithANestedDisk) {
   VisibilityPlanner planner;
-  const PlanResult r = planner.plan(with_radii({{0.0, 0.0}, {1.0, 0.0}, {3.2, 0.0}}, {2.0, 0.5, 1.5}, {-1.0, 0.0}, {4.0, 0.0}));
+  const PlanResult r =
+      planner.plan(with_radii({{0.0, 0.0}, {1.0, 0.0}, {3.2, 0.0}}, {2.0, 0.5, 1.5}, {-1.0, 0.0}, {4.0, 0.0}));
   ASSERT_TRUE(r.feasible());
   EXPECT_NEAR(r.length, 5.0, 1e-12);
   EXPECT_EQ(r.sequence, (std::vector<int>{0, 2}));
@@ -109,7 +110,8 @@ TEST(VisibilityPlanner, UnequalRadiiWithANestedDisk) {
 // there, so the path turns at that corner; the nested disk (0.3,0) r=0.3 changes nothing.
 TEST(VisibilityPlanner, UnequalRadiiTurnAtCorner) {
   VisibilityPlanner planner;
-  const PlanResult r = planner.plan(with_radii({{0.0, 0.0}, {0.3, 0.0}, {1.5, 0.0}}, {1.0, 0.3, 0.8}, {0.0, -0.9}, {1.5, -0.7}));
+  const PlanResult r =
+      planner.plan(with_radii({{0.0, 0.0}, {0.3, 0.0}, {1.5, 0.0}}, {1.0, 0.3, 0.8}, {0.0, -0.9}, {1.5, -0.7}));
   ASSERT_TRUE(r.feasible());
   const Vec2 c(0.87, -std::sqrt(1.0 - 0.87 * 0.87));
   EXPECT_NEAR(r.length, (c - Vec2(0.0, -0.9)).norm() + (Vec2(1.5, -0.7) - c).norm(), 1e-12);
@@ -204,7 +206,8 @@ TEST(VisibilityPlanner, AnswerIsTheNearestStationAssociation) {
     o.stations = 20 + seed % 40;
     Scenario sc = generate_instance(o, seed);
     if (seed % 3 == 0) {
-      for (std::size_t i = 0; i < sc.stations.size(); ++i) sc.stations[i].radius *= 0.8 + 0.05 * static_cast<double>(i % 9);
+      for (std::size_t i = 0; i < sc.stations.size(); ++i)
+        sc.stations[i].radius *= 0.8 + 0.05 * static_cast<double>(i % 9);
     }
     VisibilityPlanner planner;
     const PlanResult r = planner.plan(sc);
@@ -223,7 +226,9 @@ TEST(VisibilityPlanner, AnswerIsTheNearestStationAssociation) {
       EXPECT_TRUE(d.contains(a) && d.contains(b)) << sc.name << " leg " << n;
       length += (b - a).norm();
       const Vec2 mid = 0.5 * (a + b);
-      auto power = [&](std::size_t k) { return (mid - sc.stations[k].position).squaredNorm() - sc.stations[k].radius * sc.stations[k].radius; };
+      auto power = [&](std::size_t k) {
+        return (mid - sc.stations[k].position).squaredNorm() - sc.stations[k].radius * sc.stations[k].radius;
+      };
       double least = power(static_cast<std::size_t>(r.sequence[n]));
       for (std::size_t k = 0; k < sc.stations.size(); ++k) least = std::min(least, power(k));
       EXPECT_LE(power(static_cast<std::size_t>(r.sequence[n])), least + 1e-6) << sc.name << " leg " << n;

@@ -58,10 +58,8 @@ Scenario decode(Bytes& in) {
         const double r = s.radius;
         return s.position + Vec2(k == 0 ? r : k == 1 ? -r : 0.0, k == 2 ? r : k == 3 ? -r : 0.0);
       }
-      case 1:
-        return s.position;
-      default:
-        return offset + scale * Vec2(in.coordinate(), in.coordinate());
+      case 1: return s.position;
+      default: return offset + scale * Vec2(in.coordinate(), in.coordinate());
     }
   };
   sc.start = end_point();
@@ -96,7 +94,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (net.degenerate()) fail(name + ": the network could not be built: " + net.degenerate_reason(), sc);
     if (r.stats.fallbacks != 0) fail(name + ": fell back to visibility", sc);
     if (r.feasible() != reference.feasible()) {
-      fail(name + ": " + std::string(to_string(r.status)) + " but visibility " + std::string(to_string(reference.status)), sc);
+      fail(name + ": " + std::string(to_string(r.status)) + " but visibility " +
+               std::string(to_string(reference.status)),
+           sc);
     }
     if (!r.feasible()) continue;
     if (!(std::abs(r.length - reference.length) <= 1e-9 * std::max(1.0, reference.length))) {

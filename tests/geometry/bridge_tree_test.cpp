@@ -43,7 +43,8 @@ bool connected_without(const ConvexMesh& mesh, int a, int b, std::size_t skip) {
 // Two triangles of cells (0-1-2 and 4-5-6) joined through cell 3 by the bridges 2-3 and 3-4;
 // a pendant cell 7 on 5; cells 8 and 9 joined by two parallel portals; cell 10 alone.
 TEST(BridgeTree, HandGraph) {
-  const ConvexMesh mesh = graph(11, {{0, 1}, {1, 2}, {2, 0}, {2, 3}, {3, 4}, {4, 5}, {5, 6}, {6, 4}, {5, 7}, {8, 9}, {9, 8}});
+  const ConvexMesh mesh =
+      graph(11, {{0, 1}, {1, 2}, {2, 0}, {2, 3}, {3, 4}, {4, 5}, {5, 6}, {6, 4}, {5, 7}, {8, 9}, {9, 8}});
   const BridgeTree tree = bridge_tree(mesh);
   const std::vector<char> expected_bridges{0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0};
   EXPECT_EQ(tree.bridge, expected_bridges);
@@ -117,7 +118,8 @@ TEST(BridgeTree, MatchesBruteForceOnRandomGraphs) {
       for (std::size_t k = 0; k < edges.size(); ++k) {
         const int ca = tree.component[static_cast<std::size_t>(edges[k].first)];
         const int cb = tree.component[static_cast<std::size_t>(edges[k].second)];
-        linked = linked || (tree.bridge[k] && ((ca == p && cb == static_cast<int>(comp)) || (cb == p && ca == static_cast<int>(comp))));
+        linked = linked || (tree.bridge[k] &&
+                            ((ca == p && cb == static_cast<int>(comp)) || (cb == p && ca == static_cast<int>(comp))));
       }
       EXPECT_TRUE(linked) << "round " << round << " component " << comp;
     }

@@ -16,7 +16,8 @@ using cellfly::testing::uniform_in;
 
 TEST(CellSides, CellsComeInZOrderOfTheirStations) {
   // Four touching disks on a square, listed out of order: Z-order visits (0,0), (1,0), (0,1), (1,1).
-  const std::vector<Disk> disks = {{{800.0, 800.0}, 500.0}, {{0.0, 0.0}, 500.0}, {{0.0, 800.0}, 500.0}, {{800.0, 0.0}, 500.0}};
+  const std::vector<Disk> disks = {
+      {{800.0, 800.0}, 500.0}, {{0.0, 0.0}, 500.0}, {{0.0, 800.0}, 500.0}, {{800.0, 0.0}, 500.0}};
   const CoverageDecomposition dec = decompose_coverage(disks);
   EXPECT_EQ(cells_in_z_order(dec), (std::vector<int>{1, 3, 2, 0}));
 }
@@ -33,7 +34,8 @@ TEST(CellSidesProperty, EachCellListsItsPortalsAndEachSideItsTwin) {
         }
         const CoverageDecomposition dec = decompose_coverage(disks);
         std::vector<int> corner_of_end(2 * dec.portals.size());
-        for (std::size_t k = 0; k < corner_of_end.size(); ++k) corner_of_end[k] = static_cast<int>(k % 3 == 0 ? -1 : 7 * k);
+        for (std::size_t k = 0; k < corner_of_end.size(); ++k)
+          corner_of_end[k] = static_cast<int>(k % 3 == 0 ? -1 : 7 * k);
         const CellSides sides = cell_sides(dec, corner_of_end);
         RC_ASSERT(sides.rows.size() == dec.cell_count());
         std::vector<int> used(sides.sides.size(), 0);

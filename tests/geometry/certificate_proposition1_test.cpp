@@ -85,8 +85,7 @@ TEST(Proposition1Certificate, CollinearButBeyondTheSegmentIsNotNonTurning) {
 
 TEST(Proposition1Certificate, PointOnItsNeighbourIsPinned) {
   HandPath p = testing::two_disks_straight();
-  const Proposition1Check c =
-      certify_proposition1({0.75, 0.0}, {0.75, 0.0}, p.goal, p.disks[0], p.disks[1]);
+  const Proposition1Check c = certify_proposition1({0.75, 0.0}, {0.75, 0.0}, p.goal, p.disks[0], p.disks[1]);
   EXPECT_TRUE(c.pass);
   EXPECT_TRUE(c.pinned);
 }

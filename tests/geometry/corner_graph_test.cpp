@@ -220,8 +220,8 @@ TEST(CornerGraphProperty, OnwardEdgesAreTheTurnsThatWrapTheWedge) {
             RC_ASSERT(edges[i].angle < static_cast<float>(2.0 * std::numbers::pi));
             if (i > 0) RC_ASSERT(edges[i - 1].angle <= edges[i].angle);
             const Vec2 d = g.corners[static_cast<std::size_t>(edges[i].to)] - g.corners[v];
-            const double off = std::remainder(g.direction_angle(static_cast<int>(v), edges[i]) - angle_of(d),
-                                              2.0 * std::numbers::pi);
+            const double off =
+                std::remainder(g.direction_angle(static_cast<int>(v), edges[i]) - angle_of(d), 2.0 * std::numbers::pi);
             RC_ASSERT(std::abs(off) < 1e-5);
           }
         }
@@ -233,7 +233,8 @@ TEST(CornerGraphProperty, OnwardEdgesAreTheTurnsThatWrapTheWedge) {
             const auto onward = g.onward_edges(in.to, g.direction_angle(static_cast<int>(u), in));
             for (const CornerEdge& out : g.edges_of(in.to)) {
               const Vec2 d = g.corners[static_cast<std::size_t>(out.to)] - g.corners[v];
-              const bool listed = std::any_of(onward.begin(), onward.end(), [&](const CornerEdge& e) { return e.to == out.to; });
+              const bool listed =
+                  std::any_of(onward.begin(), onward.end(), [&](const CornerEdge& e) { return e.to == out.to; });
               RC_LOG() << "corner " << v << " from " << u << " to " << out.to << " listed " << listed << "\n";
               if (wraps_wedge(g.wedges[v], back, d, -1e-3)) RC_ASSERT(listed);
               if (listed) RC_ASSERT(wraps_wedge(g.wedges[v], back, d, 1e-3));

@@ -91,8 +91,7 @@ TEST(CoverageDecomposition, NestedDiskGetsNoPortal) {
 }
 
 TEST(CoverageDecomposition, DuplicateKeepsOneCell) {
-  const CoverageDecomposition dec =
-      decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{0.0, 0.0}, 1.0}});
+  const CoverageDecomposition dec = decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{0.0, 0.0}, 1.0}});
   EXPECT_EQ(dec.representative[2], 0);
   EXPECT_EQ(dec.has_cell[2], 0);
   ASSERT_EQ(dec.portals.size(), 1u);
@@ -102,8 +101,7 @@ TEST(CoverageDecomposition, DuplicateKeepsOneCell) {
 // Collinear centres 0, 1, 2 with radius 1: portals x = 0.5 and x = 1.5 only (disks 0 and 2
 // touch at (1,0), which is inside disk 1).
 TEST(CoverageDecomposition, CollinearCentres) {
-  const CoverageDecomposition dec =
-      decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{2.0, 0.0}, 1.0}});
+  const CoverageDecomposition dec = decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{2.0, 0.0}, 1.0}});
   ASSERT_EQ(dec.portals.size(), 2u);
   const Portal* p01 = find_portal(dec, 0, 1);
   const Portal* p12 = find_portal(dec, 1, 2);
@@ -118,8 +116,7 @@ TEST(CoverageDecomposition, CollinearCentres) {
 // (1/2, sqrt(3)/6), inside all disks (not a corner); their outer ends are circle crossings.
 TEST(CoverageDecomposition, TriangleMeetsAtPowerVertex) {
   const double s3 = std::sqrt(3.0);
-  const CoverageDecomposition dec =
-      decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{0.5, s3 / 2.0}, 1.0}});
+  const CoverageDecomposition dec = decompose_coverage({{{0.0, 0.0}, 1.0}, {{1.0, 0.0}, 1.0}, {{0.5, s3 / 2.0}, 1.0}});
   ASSERT_EQ(dec.portals.size(), 3u);
   const Vec2 centre(0.5, s3 / 6.0);
   for (const Portal& p : dec.portals) {
@@ -148,7 +145,8 @@ std::vector<Disk> random_disks(int n, bool equal_radii) {
 }
 
 int find_root(std::vector<int>& parent, int i) {
-  while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+  while (parent[static_cast<std::size_t>(i)] != i)
+    i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
   return i;
 }
 
@@ -159,7 +157,8 @@ void check_against_brute_force(const std::vector<Disk>& disks) {
   auto strictly_inside_other = [&](const Vec2& p, int a, int b) {
     for (int k = 0; k < n; ++k) {
       if (k == a || k == b) continue;
-      if ((p - disks[static_cast<std::size_t>(k)].center).norm() < disks[static_cast<std::size_t>(k)].radius - tol) return true;
+      if ((p - disks[static_cast<std::size_t>(k)].center).norm() < disks[static_cast<std::size_t>(k)].radius - tol)
+        return true;
     }
     return false;
   };
@@ -205,14 +204,18 @@ void check_against_brute_force(const std::vector<Disk>& disks) {
   // corner end of the portal of its two circles.
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
-      const CircleIntersection cs = intersect_circles(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)]);
+      const CircleIntersection cs =
+          intersect_circles(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)]);
       if (cs.relation != CircleRelation::Crossing) continue;
       for (int k = 0; k < 2; ++k) {
         const Vec2& c = cs.points[static_cast<std::size_t>(k)];
         if (strictly_inside_other(c, a, b)) continue;
         bool on_boundary_elsewhere = false;  // a third circle through c: degenerate, skip
         for (int m = 0; m < n; ++m) {
-          if (m != a && m != b && std::abs((c - disks[static_cast<std::size_t>(m)].center).norm() - disks[static_cast<std::size_t>(m)].radius) <= tol) on_boundary_elsewhere = true;
+          if (m != a && m != b &&
+              std::abs((c - disks[static_cast<std::size_t>(m)].center).norm() -
+                       disks[static_cast<std::size_t>(m)].radius) <= tol)
+            on_boundary_elsewhere = true;
         }
         if (on_boundary_elsewhere) continue;
         const Portal* p = find_portal(dec, a, b);
@@ -226,7 +229,8 @@ void check_against_brute_force(const std::vector<Disk>& disks) {
   std::vector<int> by_overlap(static_cast<std::size_t>(n));
   std::iota(by_portal.begin(), by_portal.end(), 0);
   std::iota(by_overlap.begin(), by_overlap.end(), 0);
-  for (const Portal& p : dec.portals) by_portal[static_cast<std::size_t>(find_root(by_portal, p.cell_a))] = find_root(by_portal, p.cell_b);
+  for (const Portal& p : dec.portals)
+    by_portal[static_cast<std::size_t>(find_root(by_portal, p.cell_a))] = find_root(by_portal, p.cell_b);
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
       if (disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)])) {
@@ -253,13 +257,13 @@ void check_against_brute_force(const std::vector<Disk>& disks) {
 }
 
 TEST(CoverageDecompositionProperty, EqualRadiiMatchBruteForce) {
-  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*uniform_in(1, 40), true)); },
-                                 20240601, 150);
+  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*uniform_in(1, 40), true)); }, 20240601,
+                                 150);
 }
 
 TEST(CoverageDecompositionProperty, UnequalRadiiMatchBruteForce) {
-  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*uniform_in(1, 40), false)); },
-                                 20240602, 150);
+  cellfly::testing::check_seeded([] { check_against_brute_force(random_disks(*uniform_in(1, 40), false)); }, 20240602,
+                                 150);
 }
 
 // Equal radii are decomposed by a Delaunay triangulation (the power diagram is then the Voronoi
@@ -302,7 +306,6 @@ TEST(CoverageDecompositionProperty, DelaunayAndRegularTriangulationsAgree) {
       20261214, 200);
 }
 
-
 // Bitwise the same portals, cell rows and representatives.
 void expect_identical(const CoverageDecomposition& a, const CoverageDecomposition& b) {
   RC_ASSERT(a.portals.size() == b.portals.size());
@@ -337,12 +340,14 @@ TEST(CoverageDecompositionProperty, DoesNotDependOnTheHeapLayout) {
         const int n = *uniform_in(3, 30);
         std::vector<Disk> disks;
         for (int i = 0; i < n; ++i) {
-          disks.push_back({{static_cast<double>(*uniform_in(0, 12) * 100), static_cast<double>(*uniform_in(0, 12) * 100)},
-                           static_cast<double>(*uniform_in(1, 8) * 100)});
+          disks.push_back(
+              {{static_cast<double>(*uniform_in(0, 12) * 100), static_cast<double>(*uniform_in(0, 12) * 100)},
+               static_cast<double>(*uniform_in(1, 8) * 100)});
         }
         const CoverageDecomposition first = decompose_coverage(disks);
         std::vector<std::unique_ptr<char[]>> clutter;
-        for (int k = 0; k < 64; ++k) clutter.push_back(std::make_unique<char[]>(static_cast<std::size_t>(*uniform_in(1, 20000))));
+        for (int k = 0; k < 64; ++k)
+          clutter.push_back(std::make_unique<char[]>(static_cast<std::size_t>(*uniform_in(1, 20000))));
         for (int k = 0; k < 64; k += 2) clutter[static_cast<std::size_t>(k)].reset();
         expect_identical(first, decompose_coverage(disks));
       },

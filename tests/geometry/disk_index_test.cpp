@@ -89,7 +89,8 @@ TEST(DiskIndex, OverlappingPairsAndMeetingDisksMatchBruteForce) {
     std::vector<std::pair<int, int>> expected;
     for (int i = 0; i < 80; ++i)
       for (int j = i + 1; j < 80; ++j)
-        if (disks_overlap(disks[static_cast<std::size_t>(i)], disks[static_cast<std::size_t>(j)])) expected.emplace_back(i, j);
+        if (disks_overlap(disks[static_cast<std::size_t>(i)], disks[static_cast<std::size_t>(j)]))
+          expected.emplace_back(i, j);
     EXPECT_EQ(index.overlapping_pairs(), expected);
 
     std::uniform_real_distribution<double> u(0.0, 5000.0);

@@ -20,8 +20,9 @@
 namespace cellfly::geometry {
 namespace {
 
-using Big = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<2000, boost::multiprecision::digit_base_2>,
-                                          boost::multiprecision::et_off>;
+using Big =
+    boost::multiprecision::number<boost::multiprecision::cpp_bin_float<2000, boost::multiprecision::digit_base_2>,
+                                  boost::multiprecision::et_off>;
 
 struct BruteForce {
   bool covered = false;
@@ -80,7 +81,9 @@ BruteForce brute_force(const Vec2& p, const Vec2& q, const std::vector<Disk>& di
 double grid(std::mt19937_64& rng, int range) {
   return static_cast<double>(std::uniform_int_distribution<int>(-8 * range, 8 * range)(rng)) / 8.0;
 }
-double radius(std::mt19937_64& rng) { return static_cast<double>(std::uniform_int_distribution<int>(4, 8 * 200)(rng)) / 8.0; }
+double radius(std::mt19937_64& rng) {
+  return static_cast<double>(std::uniform_int_distribution<int>(4, 8 * 200)(rng)) / 8.0;
+}
 // x, or x moved by one ulp either way.
 double jiggle(std::mt19937_64& rng, double x) {
   switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
@@ -136,7 +139,7 @@ Case make_case(std::uint64_t seed) {
       c.q = {jiggle(rng, c.disks.back().center.x()), jiggle(rng, y)};
       break;
     }
-    case 3: {  // an end point on the circle of disk 0 (a 3-4-5 point), moved by an ulp
+    case 3: {                                 // an end point on the circle of disk 0 (a 3-4-5 point), moved by an ulp
       const double s = d.radius / 5.0 * 8.0;  // radius 5 s / 8 with s a whole number of eighths
       const double r = 5.0 * std::floor(s) / 8.0;
       if (r <= 0.0) break;

@@ -11,8 +11,9 @@
 namespace cellfly::geometry {
 namespace {
 
-using Big = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<2000, boost::multiprecision::digit_base_2>,
-                                          boost::multiprecision::et_off>;
+using Big =
+    boost::multiprecision::number<boost::multiprecision::cpp_bin_float<2000, boost::multiprecision::digit_base_2>,
+                                  boost::multiprecision::et_off>;
 
 TEST(LengthBounds, ExactLengthsAreEnclosedTightly) {
   const std::vector<Vec2> pts{{0, 0}, {3, 4}, {3, 4}, {-2, 16}};  // 5 + 0 + 13

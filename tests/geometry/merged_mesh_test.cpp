@@ -18,13 +18,12 @@ namespace {
 using cellfly::testing::uniform_in;
 using Kind = NavigationMesh::Kind;
 
-double triangle_area(const NavigationMesh::Cell& c) {
-  return 0.5 * cross(c.pts[1] - c.pts[0], c.pts[2] - c.pts[0]);
-}
+double triangle_area(const NavigationMesh::Cell& c) { return 0.5 * cross(c.pts[1] - c.pts[0], c.pts[2] - c.pts[0]); }
 
 // Convex hull (Andrew's monotone chain), counter-clockwise, without collinear points.
 std::vector<Vec2> hull(std::vector<Vec2> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
+  std::sort(pts.begin(), pts.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() < 3) return pts;
   std::vector<Vec2> h(2 * pts.size());
@@ -97,8 +96,8 @@ void check_merged(const NavigationMesh& nav, const MergedMesh& m, std::size_t ma
 // form a square (a rotated one), which the triangulation cuts into two triangles; merged,
 // they are one cell.
 TEST(MergedMesh, TwoTrianglesOfASquareBecomeOne) {
-  const NavigationMesh nav =
-      build_navigation_mesh(decompose_coverage({{{0.0, 0.0}, 0.75}, {{1.0, 0.0}, 0.75}, {{1.0, 1.0}, 0.75}, {{0.0, 1.0}, 0.75}}));
+  const NavigationMesh nav = build_navigation_mesh(
+      decompose_coverage({{{0.0, 0.0}, 0.75}, {{1.0, 0.0}, 0.75}, {{1.0, 1.0}, 0.75}, {{0.0, 1.0}, 0.75}}));
   int triangles = 0;
   for (const auto& c : nav.cells) triangles += c.kind == Kind::Triangle ? 1 : 0;
   ASSERT_EQ(triangles, 2);
@@ -111,8 +110,8 @@ TEST(MergedMesh, TwoTrianglesOfASquareBecomeOne) {
 
 // A limit of three corners keeps every triangle apart.
 TEST(MergedMesh, ACornerLimitOfThreeMergesNothing) {
-  const NavigationMesh nav =
-      build_navigation_mesh(decompose_coverage({{{0.0, 0.0}, 0.75}, {{1.0, 0.0}, 0.75}, {{1.0, 1.0}, 0.75}, {{0.0, 1.0}, 0.75}}));
+  const NavigationMesh nav = build_navigation_mesh(
+      decompose_coverage({{{0.0, 0.0}, 0.75}, {{1.0, 0.0}, 0.75}, {{1.0, 1.0}, 0.75}, {{0.0, 1.0}, 0.75}}));
   const MergedMesh m = merge_convex_cells(nav, 3);
   EXPECT_EQ(m.mesh.cell_count(), nav.cells.size());
   EXPECT_EQ(m.mesh.portals.size(), nav.portals.size());

@@ -74,7 +74,8 @@ TEST(NavigationMesh, RingAroundAHole) {
   EXPECT_EQ(count(m, Kind::Triangle), 12);
   EXPECT_EQ(m.vertices.size(), 12u);
   int containing_centre = 0;
-  for (std::size_t c = 0; c < m.cells.size(); ++c) containing_centre += m.contains(static_cast<int>(c), {0.0, 0.0}, 0.0);
+  for (std::size_t c = 0; c < m.cells.size(); ++c)
+    containing_centre += m.contains(static_cast<int>(c), {0.0, 0.0}, 0.0);
   EXPECT_EQ(containing_centre, 0);  // the hole
 }
 
@@ -109,8 +110,8 @@ TEST(NavigationMeshProperty, CellsPartitionTheCoverage) {
         const int n = *uniform_in(1, 40);
         std::vector<Disk> disks;
         for (int i = 0; i < n; ++i) {
-          disks.push_back({{*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0},
-                           *uniform_in(200, 1200) / 1000.0});
+          disks.push_back(
+              {{*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0}, *uniform_in(200, 1200) / 1000.0});
         }
         check_partition(disks);
       },

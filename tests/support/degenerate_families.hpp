@@ -29,21 +29,21 @@ namespace detail {
 
 // Primitive Pythagorean triples a^2 + b^2 = c^2.
 inline constexpr std::array<std::array<int, 3>, 16> kTriples{{{3, 4, 5},
-                                                               {5, 12, 13},
-                                                               {8, 15, 17},
-                                                               {7, 24, 25},
-                                                               {20, 21, 29},
-                                                               {12, 35, 37},
-                                                               {9, 40, 41},
-                                                               {28, 45, 53},
-                                                               {11, 60, 61},
-                                                               {33, 56, 65},
-                                                               {16, 63, 65},
-                                                               {48, 55, 73},
-                                                               {13, 84, 85},
-                                                               {36, 77, 85},
-                                                               {39, 80, 89},
-                                                               {65, 72, 97}}};
+                                                              {5, 12, 13},
+                                                              {8, 15, 17},
+                                                              {7, 24, 25},
+                                                              {20, 21, 29},
+                                                              {12, 35, 37},
+                                                              {9, 40, 41},
+                                                              {28, 45, 53},
+                                                              {11, 60, 61},
+                                                              {33, 56, 65},
+                                                              {16, 63, 65},
+                                                              {48, 55, 73},
+                                                              {13, 84, 85},
+                                                              {36, 77, 85},
+                                                              {39, 80, 89},
+                                                              {65, 72, 97}}};
 
 class DegenerateBuilder {
  public:
@@ -225,7 +225,8 @@ inline DegenerateCase degenerate_case(std::uint64_t seed, int index) {
   // Start and goal: a boundary or tangency point, a centre, or a point between.
   auto endpoint = [&]() -> Vec2 {
     const int kind = b.pick(0, 2);
-    if (kind == 0 && !specials.empty()) return specials[static_cast<std::size_t>(b.pick(0, static_cast<int>(specials.size()) - 1))];
+    if (kind == 0 && !specials.empty())
+      return specials[static_cast<std::size_t>(b.pick(0, static_cast<int>(specials.size()) - 1))];
     const core::Station& s = st[static_cast<std::size_t>(b.pick(0, static_cast<int>(st.size()) - 1))];
     if (kind == 1) return s.position;
     return s.position + Vec2(0.5 * s.radius * (b.pick(0, 2) - 1), 0.25 * s.radius * (b.pick(0, 2) - 1));

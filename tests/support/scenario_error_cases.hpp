@@ -61,7 +61,8 @@ inline std::vector<ScenarioErrorCase> scenario_error_cases() {
       {"StationsEmpty", R"({"stations": [], )" + ok + "}", "stations is empty: at least one station is needed"},
       {"StationNotPoint", R"({"stations": ["g0"], )" + ok + "}",
        "stations[0] must be [x, y] or an object with \"x\" and \"y\", got string"},
-      {"StationThreeNumbers", R"({"stations": [[0, 0, 500]], )" + ok + "}", "stations[0] must be [x, y], got an array of 3"},
+      {"StationThreeNumbers", R"({"stations": [[0, 0, 500]], )" + ok + "}",
+       "stations[0] must be [x, y], got an array of 3"},
       {"StationMissingX", R"({"stations": [{"y": 0}], )" + ok + "}", "stations[0] has no \"x\""},
       {"StationMissingY", R"({"stations": [{"x": 0}], )" + ok + "}", "stations[0] has no \"y\""},
       {"StationCoordinateString", R"({"stations": [[0, 0], {"x": "800", "y": 0}], )" + ok + "}",
@@ -79,7 +80,8 @@ inline std::vector<ScenarioErrorCase> scenario_error_cases() {
        R"({"stations": [{"id": "a\nb", "x": 0, "y": 0}, {"id": "a\nb", "x": 800, "y": 0}], )" + ok + "}",
        "duplicate station id \"a\\x0ab\" (stations[0] and stations[1])"},
       // Coverage radii and the link budget.
-      {"NoRadius", with_stations(ok_ends), "no coverage radius for stations[0]: give \"radius\", \"radii\" or \"link\""},
+      {"NoRadius", with_stations(ok_ends),
+       "no coverage radius for stations[0]: give \"radius\", \"radii\" or \"link\""},
       {"ZeroRadius", with_stations(R"("radius": 0, )" + ok_ends), "radius must be positive, got 0"},
       {"NegativeRadius", with_stations(R"("radius": -500, )" + ok_ends), "radius must be positive, got -500"},
       {"RadiusString", with_stations(R"("radius": "500", )" + ok_ends), "radius must be a number, got string"},
@@ -115,7 +117,8 @@ inline std::vector<ScenarioErrorCase> scenario_error_cases() {
        "goal[1] = -1e+10 is out of range (|x| <= 1e9 m)"},
       // Precision: at 1e8 m doubles are 2^-26 = 1.49012e-08 m apart, more than half the
       // 1e-9 (1 + R) m tolerance of a 1 m disk (2e-9 m).
-      {"CoordinatesTooCoarse", R"({"stations": [[1e8, 0], [1e8, 1.5]], "radius": 1, "start": [1e8, 0], "goal": [1e8, 1]})",
+      {"CoordinatesTooCoarse",
+       R"({"stations": [[1e8, 0], [1e8, 1.5]], "radius": 1, "start": [1e8, 0], "goal": [1e8, 1]})",
        "coordinates reach 1e+08 m, where doubles are 1.49012e-08 m apart: too coarse for the 2e-09 m tolerance of "
        "the smallest radius (1 m); move the origin nearer the stations"},
       // Other fields.
@@ -134,7 +137,11 @@ inline std::vector<ScenarioErrorCase> scenario_error_cases() {
        R"(queries[1] has no "goal")"},
       {"QueryCoordinateString", with_stations(R"("queries": [{"start": [0, "0"], "goal": [1, 0]}], )" + ok),
        "queries[0].start[1] must be a number, got string"},
-      {"InvalidUtf8", with_stations(R"("name": ")" "\xff\xfe" R"(", )" + ok),
+      {"InvalidUtf8",
+       with_stations(R"("name": ")"
+                     "\xff\xfe"
+                     R"(", )" +
+                     ok),
        "not valid JSON: parse error at line 1, column 43: syntax error while parsing value - invalid string: "
        "ill-formed UTF-8 byte",
        true},

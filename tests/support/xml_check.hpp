@@ -24,7 +24,9 @@ inline XmlCheck check_xml(std::string_view s) {
     out.problem = what + " at offset " + std::to_string(at);
     return out;
   };
-  auto name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' || c == '.'; };
+  auto name_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' || c == '.';
+  };
   auto entity_ok = [&](std::size_t i) {
     const std::size_t semi = s.find(';', i);
     if (semi == std::string_view::npos || semi - i > 8) return false;

@@ -30,8 +30,7 @@ TEST(BoundOverSequences, TwoDisksBoundTheirOneCorner) {
 // uncovered, so the straight line from (-600, 0) to (600, 0) is not covered and the optimum
 // (the exact visibility method) goes round, two ways of equal length by symmetry.
 TEST(BoundOverSequences, RingWithAHoleIsBoundedByTheWayRound) {
-  const core::Scenario sc =
-      core::make_scenario({{-600, 0}, {0, 600}, {600, 0}, {0, -600}}, 500.0, {-600, 0}, {600, 0});
+  const core::Scenario sc = core::make_scenario({{-600, 0}, {0, 600}, {600, 0}, {0, -600}}, 500.0, {-600, 0}, {600, 0});
   core::visibility::VisibilityPlanner exact;
   const core::PlanResult opt = exact.plan(sc);
   ASSERT_TRUE(opt.feasible());
@@ -57,8 +56,8 @@ TEST(BoundOverSequences, BoundsTheUnionOptimumOnRandomInstances) {
     if (!opt.feasible()) continue;
     // Half the instances seed the search with the optimum's own sequence: it prunes sooner,
     // and the bound must not change beyond the tolerance.
-    const SequencesBound b = lower_bound_over_sequences(sc, {}, i % 2 == 0 ? std::vector<std::vector<int>>{opt.sequence}
-                                                                          : std::vector<std::vector<int>>{});
+    const SequencesBound b = lower_bound_over_sequences(
+        sc, {}, i % 2 == 0 ? std::vector<std::vector<int>>{opt.sequence} : std::vector<std::vector<int>>{});
     if (!b.lower_bound) continue;  // over the search budget
     ++bounded;
     EXPECT_LE(*b.lower_bound, opt.length * (1.0 + 1e-12)) << "instance " << i;

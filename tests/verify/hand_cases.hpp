@@ -17,9 +17,9 @@ using core::Vec2;
 struct HandCase {
   std::string name;
   SequenceProblem problem;
-  double length = 0.0;            ///< the optimum of P3(B)
-  std::vector<Vec2> handovers;    ///< the optimal u_1..u_{N-1} when unique (else empty)
-  std::vector<Vec2> optimal_path; ///< one optimal u_0..u_N; every optimum runs along this polyline
+  double length = 0.0;             ///< the optimum of P3(B)
+  std::vector<Vec2> handovers;     ///< the optimal u_1..u_{N-1} when unique (else empty)
+  std::vector<Vec2> optimal_path;  ///< one optimal u_0..u_N; every optimum runs along this polyline
 };
 
 inline std::vector<HandCase> hand_cases() {
@@ -71,13 +71,12 @@ inline std::vector<HandCase> hand_cases() {
   // argument and symmetry the optimum is u_1 = u_2 = u_3 = (0, 0.55), two zero-length legs:
   // 2 sqrt(4 + 0.55^2) (the point lies in D1 and D4: sqrt(1 + 0.3025) < 1.2). Only u_2 is
   // unique; u_1 and u_3 may slide along the two segments.
-  cases.push_back({"four-disks-two-zero-legs",
-                   {{-2.0, 0.0},
-                    {2.0, 0.0},
-                    {{{-1.0, 0.0}, 1.2}, {{0.0, 1.5}, 1.0}, {{0.0, 1.6}, 1.05}, {{1.0, 0.0}, 1.2}}},
-                   2.0 * std::sqrt(4.3025),
-                   {},
-                   {{-2.0, 0.0}, {0.0, 0.55}, {0.0, 0.55}, {0.0, 0.55}, {2.0, 0.0}}});
+  cases.push_back(
+      {"four-disks-two-zero-legs",
+       {{-2.0, 0.0}, {2.0, 0.0}, {{{-1.0, 0.0}, 1.2}, {{0.0, 1.5}, 1.0}, {{0.0, 1.6}, 1.05}, {{1.0, 0.0}, 1.2}}},
+       2.0 * std::sqrt(4.3025),
+       {},
+       {{-2.0, 0.0}, {0.0, 0.55}, {0.0, 0.55}, {0.0, 0.55}, {2.0, 0.0}}});
   // Unit disks at (0,0) and (1,0); the start (0.5,0) lies in the lens and the goal (1.5,0) in
   // the second disk: the straight segment, 1, which u_1 = start attains (a zero-length first leg).
   cases.push_back({"start-in-lens",

@@ -18,7 +18,8 @@ void expect_optimal(const HandCase& c, const SequenceSolution& s, double rel_tol
   EXPECT_EQ(s.points.back(), c.problem.goal);
   const double scale = c.problem.disks.front().radius;
   for (std::size_t n = 0; n < c.handovers.size(); ++n) {
-    EXPECT_NEAR((s.points[n + 1] - c.handovers[n]).norm(), 0.0, 1e-5 * scale) << c.name << " " << s.solver << " u" << n + 1;
+    EXPECT_NEAR((s.points[n + 1] - c.handovers[n]).norm(), 0.0, 1e-5 * scale)
+        << c.name << " " << s.solver << " u" << n + 1;
   }
   for (const Vec2& u : s.points) {
     EXPECT_LE(testing::distance_to_polyline(u, c.optimal_path), 1e-5 * scale) << c.name << " " << s.solver;

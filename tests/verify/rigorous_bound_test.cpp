@@ -107,11 +107,11 @@ TEST(RigorousDualBound, NeverAboveTheHighPrecisionValueOnRandomDuals) {
 // corner on the axis) in every direction c: the lens minimum never above the 50-digit one.
 TEST(RigorousDualBound, LensMinimumOnDegenerateLenses) {
   const std::vector<std::pair<core::Disk, core::Disk>> lenses{
-      {{{0.0, 0.0}, 1.0}, {{2.0, 0.0}, 1.0}},        // external tangency: one point
-      {{{0.0, 0.0}, 2.0}, {{1.0, 0.0}, 1.0}},        // internal tangency
-      {{{0.0, 0.0}, 3.0}, {{0.5, 0.25}, 1.0}},       // nested
-      {{{1.0, 1.0}, 1.0}, {{1.0, 1.0}, 1.0}},        // the same disk
-      {{{0.0, 0.0}, 1.0}, {{1.6, 0.0}, 1.0}},        // corners (0.8, +-0.6)
+      {{{0.0, 0.0}, 1.0}, {{2.0, 0.0}, 1.0}},                   // external tangency: one point
+      {{{0.0, 0.0}, 2.0}, {{1.0, 0.0}, 1.0}},                   // internal tangency
+      {{{0.0, 0.0}, 3.0}, {{0.5, 0.25}, 1.0}},                  // nested
+      {{{1.0, 1.0}, 1.0}, {{1.0, 1.0}, 1.0}},                   // the same disk
+      {{{0.0, 0.0}, 1.0}, {{1.6, 0.0}, 1.0}},                   // corners (0.8, +-0.6)
       {{{1e6, -3e6}, 700.0}, {{1e6 + 1399.999, -3e6}, 700.0}},  // a thin lens far from the origin
   };
   int checked = 0;
@@ -243,7 +243,8 @@ TEST(GlobalLowerBound, BelowEverySequencesOptimum) {
     for (const SequenceVerification& v : exhaustive.sequences) {
       const SequenceProblem p = core::make_sequence_problem(sc, v.sequence);
       for (const SequenceSolution& s : v.solutions) {
-        if (hp::strictly_feasible(p.start, p.goal, p.disks, s.points)) optimum = std::min(optimum, hp::length(s.points));
+        if (hp::strictly_feasible(p.start, p.goal, p.disks, s.points))
+          optimum = std::min(optimum, hp::length(s.points));
       }
     }
     ASSERT_TRUE(std::isfinite(static_cast<double>(optimum))) << "seed " << seed;

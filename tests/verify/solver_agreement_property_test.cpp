@@ -71,8 +71,8 @@ TEST_P(SolverAgreementProperty, IpoptNloptBoundsAndCertificatesOnRandomSequences
         }
         worst_difference = std::max(worst_difference, relative_difference(ipopt.length, nlopt.length));
         if (relative_difference(ipopt.length, nlopt.length) > 1e-7) {
-          RC_FAIL(where + ": ipopt " + std::to_string(ipopt.length) + " nlopt " + std::to_string(nlopt.length) +
-                  " (" + ipopt.formulation + " / " + nlopt.formulation + ")");
+          RC_FAIL(where + ": ipopt " + std::to_string(ipopt.length) + " nlopt " + std::to_string(nlopt.length) + " (" +
+                  ipopt.formulation + " / " + nlopt.formulation + ")");
         }
 
         const DualBound lb = dual_bound_from_path(problem, ipopt.points, &ipopt.multipliers);

@@ -46,7 +46,8 @@ SequencesBound lower_bound_over_sequences(const core::Scenario& full, const Sequ
     for (const std::vector<int>& seq : full_incumbents) {
       std::vector<int> mapped;
       for (int k : seq) {
-        if (k < 0 || static_cast<std::size_t>(k) >= renumbered.size() || renumbered[static_cast<std::size_t>(k)] < 0) break;
+        if (k < 0 || static_cast<std::size_t>(k) >= renumbered.size() || renumbered[static_cast<std::size_t>(k)] < 0)
+          break;
         mapped.push_back(renumbered[static_cast<std::size_t>(k)]);
       }
       if (mapped.size() == seq.size()) incumbents.push_back(std::move(mapped));
@@ -89,8 +90,10 @@ SequencesBound lower_bound_over_sequences(const core::Scenario& full, const Sequ
     }
     ++out.sequences;
   }
-  if (std::isfinite(bound)) out.lower_bound = bound;
-  else out.note = "no sequence gave a finite bound";
+  if (std::isfinite(bound))
+    out.lower_bound = bound;
+  else
+    out.note = "no sequence gave a finite bound";
   return out;
 }
 

@@ -41,8 +41,11 @@ nlohmann::json check_to_json(const TrajectoryCheck& c, const core::Scenario& sc,
   doc["first_uncovered"] = c.first_uncovered ? point(*c.first_uncovered) : nlohmann::json(nullptr);
   nlohmann::json unc = nlohmann::json::array();
   for (const UncoveredStretch& s : c.uncovered) {
-    unc.push_back({{"from", point(s.from)}, {"to", point(s.to)}, {"length", s.length},
-                   {"max_violation_m", s.max_violation_m}, {"segment", s.first_segment}});
+    unc.push_back({{"from", point(s.from)},
+                   {"to", point(s.to)},
+                   {"length", s.length},
+                   {"max_violation_m", s.max_violation_m},
+                   {"segment", s.first_segment}});
   }
   doc["uncovered"] = unc;
   doc["uncovered_length"] = c.uncovered_length;
@@ -50,7 +53,8 @@ nlohmann::json check_to_json(const TrajectoryCheck& c, const core::Scenario& sc,
   doc["min_margin_m"] = c.min_margin_m;
   nlohmann::json legs = nlohmann::json::array();
   for (const ServedLeg& l : c.legs) {
-    legs.push_back({{"station", station_id(sc, l.station)}, {"from", point(l.from)}, {"to", point(l.to)}, {"length", l.length}});
+    legs.push_back(
+        {{"station", station_id(sc, l.station)}, {"from", point(l.from)}, {"to", point(l.to)}, {"length", l.length}});
   }
   doc["legs"] = legs;
   nlohmann::json hos = nlohmann::json::array();

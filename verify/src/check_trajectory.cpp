@@ -107,7 +107,8 @@ void validate(const core::Scenario& sc, const Trajectory& t) {
     for (std::size_t i = 0; i < t.times.size(); ++i) {
       if (!std::isfinite(t.times[i])) throw std::invalid_argument("times[" + std::to_string(i) + "] is not finite");
       if (i > 0 && t.times[i] < t.times[i - 1]) {
-        throw std::invalid_argument("times[" + std::to_string(i) + "] is earlier than times[" + std::to_string(i - 1) + "]");
+        throw std::invalid_argument("times[" + std::to_string(i) + "] is earlier than times[" + std::to_string(i - 1) +
+                                    "]");
       }
     }
   }
@@ -142,7 +143,8 @@ bool polyline_covered(const PreparedNetwork& net, const std::vector<Vec2>& point
   std::vector<Disk> near;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     near.clear();
-    for (int k : candidate_disks(net, points[i], points[i + 1])) near.push_back(net.disks()[static_cast<std::size_t>(k)]);
+    for (int k : candidate_disks(net, points[i], points[i + 1]))
+      near.push_back(net.disks()[static_cast<std::size_t>(k)]);
     if (!geometry::exact_segment_coverage(points[i], points[i + 1], near).uncovered.empty()) return false;
   }
   return true;
@@ -174,8 +176,12 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
   const std::vector<Disk>& disks = net.disks();
   out.length = core::polyline_length(w);
   out.length_bounds = geometry::polyline_length_bounds(w);
-  if (w.front() != sc.start) out.warnings.push_back("the first waypoint " + point_text(w.front()) + " is not the scenario's start " + point_text(sc.start));
-  if (w.back() != sc.goal) out.warnings.push_back("the last waypoint " + point_text(w.back()) + " is not the scenario's goal " + point_text(sc.goal));
+  if (w.front() != sc.start)
+    out.warnings.push_back("the first waypoint " + point_text(w.front()) + " is not the scenario's start " +
+                           point_text(sc.start));
+  if (w.back() != sc.goal)
+    out.warnings.push_back("the last waypoint " + point_text(w.back()) + " is not the scenario's goal " +
+                           point_text(sc.goal));
 
   bool equal_radii = true;
   for (const Disk& d : disks) equal_radii = equal_radii && d.radius == disks.front().radius;
@@ -195,7 +201,8 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
       // about the midpoint, doubling in size, find one (whole network scanned as a last resort).
       const Vec2 mid = 0.5 * (p + q);
       for (double reach = d.norm() + 1.0; cand.empty() && reach < 1e10; reach *= 2.0) {
-        for (const Vec2& dir : {Vec2(1.0, 0.0), Vec2(0.0, 1.0), Vec2(M_SQRT1_2, M_SQRT1_2), Vec2(M_SQRT1_2, -M_SQRT1_2)}) {
+        for (const Vec2& dir :
+             {Vec2(1.0, 0.0), Vec2(0.0, 1.0), Vec2(M_SQRT1_2, M_SQRT1_2), Vec2(M_SQRT1_2, -M_SQRT1_2)}) {
           for (int k : net.candidates().disks_meeting_segment(mid - reach * dir, mid + reach * dir)) cand.push_back(k);
         }
       }
@@ -269,7 +276,8 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
       }
       const double mid = 0.5 * (lo + hi);
       bool uncovered = false;
-      for (const geometry::UncoveredPiece& piece : cov.uncovered) uncovered = uncovered || (piece.lo <= mid && mid <= piece.hi);
+      for (const geometry::UncoveredPiece& piece : cov.uncovered)
+        uncovered = uncovered || (piece.lo <= mid && mid <= piece.hi);
       const int station = uncovered ? -1 : station_at(env, mid);
       const Vec2 a = lo == 0.0 ? p : Vec2(p + lo * d);
       const Vec2 b = hi == 1.0 ? q : Vec2(p + hi * d);
@@ -323,8 +331,9 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
     const SequencesBound bound = lower_bound_over_sequences(between, {}, {opt.sequence}, reach);
     best.lower_bound = bound.lower_bound;
     best.lower_bound_note = bound.note;
-    best.proved = best.feasible && bound.lower_bound &&
-                  std::nextafter(best.upper_bound - *bound.lower_bound, kInf) <= kOptimalityTolerance * best.upper_bound;
+    best.proved =
+        best.feasible && bound.lower_bound &&
+        std::nextafter(best.upper_bound - *bound.lower_bound, kInf) <= kOptimalityTolerance * best.upper_bound;
     out.optimum = std::move(best);
     if (opt.length > 0.0) out.gap = (out.length - opt.length) / opt.length;
   }

@@ -32,7 +32,9 @@ std::optional<Vec2> block_minimiser(const geometry::Lens& lens, const Vec2& p, c
   return best;
 }
 
-geometry::Lens lens_of(const SequenceProblem& problem, std::size_t n) { return {problem.disks[n - 1], problem.disks[n]}; }
+geometry::Lens lens_of(const SequenceProblem& problem, std::size_t n) {
+  return {problem.disks[n - 1], problem.disks[n]};
+}
 
 // Step 1: a point near a corner of its lens whose neighbours' segment misses the lens moves
 // onto that corner (its block minimiser).

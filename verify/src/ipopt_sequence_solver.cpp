@@ -61,7 +61,8 @@ class IpoptStages {
     // MUMPS reserves 1000% extra workspace by default: on these tiny systems allocating it is
     // half the solve time. Ipopt grows the workspace and refactorises if it is ever short.
     o.SetIntegerValue("mumps_mem_percent", 5);
-    initialised_ = app_->Initialize(std::getenv("CELLFLY_IPOPT_OPT") ? std::getenv("CELLFLY_IPOPT_OPT") : "") == Ipopt::Solve_Succeeded;
+    initialised_ = app_->Initialize(std::getenv("CELLFLY_IPOPT_OPT") ? std::getenv("CELLFLY_IPOPT_OPT") : "") ==
+                   Ipopt::Solve_Succeeded;
   }
 
   detail::StageResult operator()(const SequenceChain& chain, const std::vector<double>& x0, double eps,
@@ -84,7 +85,8 @@ class IpoptStages {
     o.SetStringValue("mu_strategy", near_optimal ? settings_.warm_mu_strategy : settings_.mu_strategy);
     o.SetNumericValue("slack_bound_push", near_optimal ? 1e-8 : 1e-2);
     o.SetNumericValue("slack_bound_frac", near_optimal ? 1e-8 : 1e-2);
-    Ipopt::SmartPtr<detail::SequenceTnlp> nlp = new detail::SequenceTnlp(chain, x0, eps, polish ? settings_.polish_proximal : 0.0);
+    Ipopt::SmartPtr<detail::SequenceTnlp> nlp =
+        new detail::SequenceTnlp(chain, x0, eps, polish ? settings_.polish_proximal : 0.0);
     const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
     if (!nlp->solution().empty()) out.x = nlp->solution();
     out.multipliers = nlp->constraint_multipliers();
@@ -122,11 +124,10 @@ SequenceSolution solve_with_ipopt(const SequenceProblem& problem, const std::vec
   cs.max_refinements = settings.max_refinements;
   cs.gap_tolerance = settings.gap_tolerance;
   IpoptStages stages(settings);
-  detail::ContinuationResult r = detail::solve_by_continuation(
-      problem, warm_start, cs,
-      [&](const SequenceChain& chain, const std::vector<double>& x0, double eps, bool near_optimal) {
-        return stages(chain, x0, eps, near_optimal);
-      });
+  detail::ContinuationResult r =
+      detail::solve_by_continuation(problem, warm_start, cs,
+                                    [&](const SequenceChain& chain, const std::vector<double>& x0, double eps,
+                                        bool near_optimal) { return stages(chain, x0, eps, near_optimal); });
   SequenceSolution s = detail::to_solution(problem, std::move(r), "ipopt");
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;

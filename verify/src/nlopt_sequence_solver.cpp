@@ -39,8 +39,8 @@ constexpr double kHairOutside = 1e-6;
 struct Problem {
   const SequenceChain* chain;
   double eps;
-  bool distances;  // constraints as |x - c| - r (COBYLA) instead of |x - c|^2 - r^2
-  double proximal;                   // weight of (w / 2) |x - anchor|^2, as in solve_with_ipopt's polish
+  bool distances;   // constraints as |x - c| - r (COBYLA) instead of |x - c|^2 - r^2
+  double proximal;  // weight of (w / 2) |x - anchor|^2, as in solve_with_ipopt's polish
   const std::vector<double>* anchor;
 };
 
@@ -76,9 +76,7 @@ void disk_constraints(unsigned m, double* result, unsigned n, const double* x, d
   for (unsigned k = 0; k < 2 * m; ++k) grad[static_cast<std::size_t>(rows[k]) * n + cols[k]] = values[k];
 }
 
-std::string result_name(nlopt::result r) {
-  return nlopt_result_to_string(static_cast<nlopt_result>(r));
-}
+std::string result_name(nlopt::result r) { return nlopt_result_to_string(static_cast<nlopt_result>(r)); }
 
 // One NLopt run from x (updated in place). Failures that still leave a point are reported
 // through the status; `roundoff_limited` keeps the point, as NLopt's documentation advises.

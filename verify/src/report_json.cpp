@@ -126,7 +126,8 @@ json report_to_json(const VerificationReport& report, const core::Scenario& scen
   return out;
 }
 
-std::string report_table(const VerificationReport& report, const core::Scenario& scenario, const VerifyOptions& options) {
+std::string report_table(const VerificationReport& report, const core::Scenario& scenario,
+                         const VerifyOptions& options) {
   std::ostringstream os;
   os << "scenario: " << scenario.name << " (" << scenario.stations.size() << " stations, "
      << core::radius_text(scenario) << "), method " << report.method << "\n";
@@ -137,16 +138,19 @@ std::string report_table(const VerificationReport& report, const core::Scenario&
   os << std::fixed << std::setprecision(3);
   os << "path length " << report.plan.length << " m; verdict: " << report.verdict << "\n\n";
   os << std::left << std::setw(4) << "#" << std::setw(11) << "| exact" << std::setw(44)
-     << "| rigorous (directed rounding)" << std::setw(30) << "| numerical checks" << "| verdict\n";
+     << "| rigorous (directed rounding)" << std::setw(30) << "| numerical checks"
+     << "| verdict\n";
   os << std::setw(4) << "" << std::setw(11) << "| feasible" << std::setw(15) << "| lower bound" << std::setw(15)
      << "upper bound" << std::setw(14) << "gap (m)" << std::setw(14) << "| optimum" << std::setw(10) << "P K"
-     << std::setw(6) << "agree" << "| (from the bracket)\n";
+     << std::setw(6) << "agree"
+     << "| (from the bracket)\n";
   for (std::size_t i = 0; i < report.sequences.size(); ++i) {
     const SequenceVerification& v = report.sequences[i];
     const geometry::PathCertificate& c = v.planner_certificate;
     std::ostringstream gap;
     gap << std::scientific << std::setprecision(2) << v.certified_gap;
-    const std::string checks = std::string(c.proposition1.pass ? "pass" : "FAIL") + " " + (c.kkt.pass ? "pass" : "FAIL");
+    const std::string checks =
+        std::string(c.proposition1.pass ? "pass" : "FAIL") + " " + (c.kkt.pass ? "pass" : "FAIL");
     std::ostringstream feasible;
     if (v.feasible) {
       feasible << "yes";
@@ -155,15 +159,16 @@ std::string report_table(const VerificationReport& report, const core::Scenario&
     } else {
       feasible << "NO " << std::scientific << std::setprecision(0) << v.max_violation_m;
     }
-    os << std::setw(4) << i << "| " << std::setw(9) << feasible.str() << "| " << std::setw(13)
-       << v.lower_bound << std::setw(15) << v.upper_bound << std::setw(14) << gap.str() << "| " << std::setw(12)
-       << v.optimum << std::setw(10) << checks << std::setw(6) << (v.solvers_agree ? "yes" : "NO") << "| "
-       << to_string(v.verdict) << "\n";
+    os << std::setw(4) << i << "| " << std::setw(9) << feasible.str() << "| " << std::setw(13) << v.lower_bound
+       << std::setw(15) << v.upper_bound << std::setw(14) << gap.str() << "| " << std::setw(12) << v.optimum
+       << std::setw(10) << checks << std::setw(6) << (v.solvers_agree ? "yes" : "NO") << "| " << to_string(v.verdict)
+       << "\n";
   }
-  const bool flat_checks = std::any_of(report.sequences.begin(), report.sequences.end(), [](const SequenceVerification& v) {
-    return v.verdict == SequenceVerdict::OptimalForSequence &&
-           !(v.planner_certificate.proposition1.pass && v.planner_certificate.kkt.pass);
-  });
+  const bool flat_checks =
+      std::any_of(report.sequences.begin(), report.sequences.end(), [](const SequenceVerification& v) {
+        return v.verdict == SequenceVerdict::OptimalForSequence &&
+               !(v.planner_certificate.proposition1.pass && v.planner_certificate.kkt.pass);
+      });
   if (flat_checks) {
     os << "\nP or K fails on a row whose bracket closes: its length is proved optimal to the gap, but its\n"
           "handover points are further than the position tolerance from the stationary point (the length\n"

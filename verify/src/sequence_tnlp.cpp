@@ -29,8 +29,8 @@ bool SequenceTnlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, N
   return true;
 }
 
-bool SequenceTnlp::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
-                                      Index m, bool init_lambda, Number* lambda) {
+bool SequenceTnlp::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
+                                      bool init_lambda, Number* lambda) {
   if (init_x) std::copy(x_.begin(), x_.begin() + n, x);
   if (init_z) {  // no variable bounds: their multipliers are zero
     std::fill(z_L, z_L + n, 0.0);
@@ -63,8 +63,7 @@ bool SequenceTnlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
   return true;
 }
 
-bool SequenceTnlp::eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
-                              Number* values) {
+bool SequenceTnlp::eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol, Number* values) {
   if (values == nullptr) {
     chain_.jacobian_structure(iRow, jCol);
   } else {
@@ -73,8 +72,8 @@ bool SequenceTnlp::eval_jac_g(Index, const Number* x, bool, Index, Index, Index*
   return true;
 }
 
-bool SequenceTnlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
-                          Index, Index* iRow, Index* jCol, Number* values) {
+bool SequenceTnlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
+                          Index* iRow, Index* jCol, Number* values) {
   if (values == nullptr) {
     chain_.hessian_structure(iRow, jCol);
   } else {
@@ -87,9 +86,9 @@ bool SequenceTnlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index
   return true;
 }
 
-void SequenceTnlp::finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
-                                     const Number*, Index m, const Number*, const Number* lambda, Number,
-                                     const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+void SequenceTnlp::finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*,
+                                     Index m, const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
+                                     Ipopt::IpoptCalculatedQuantities*) {
   status_ = status;
   x_.assign(x, x + n);
   lambda_.assign(lambda, lambda + m);

@@ -37,7 +37,8 @@ ContinuationResult solve_by_continuation(const SequenceProblem& problem, const s
   const SequenceChain chain(problem);
   ContinuationResult out;
   auto run = [&](const SequenceChain& c, const std::vector<double>& x0, double eps, bool near) {
-    StageResult r = c.variable_count() > 0 ? solve(c, x0, eps, near) : StageResult{x0, true, "no variables", 0, 0.0, 0.0, {}};
+    StageResult r =
+        c.variable_count() > 0 ? solve(c, x0, eps, near) : StageResult{x0, true, "no variables", 0, 0.0, 0.0, {}};
     if (r.x.size() != x0.size()) r.x = x0;
     ++out.stages;
     out.iterations += r.iterations;

@@ -140,8 +140,8 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
   }
   v.solvers_agree = v.solver_spread <= options.agreement_tolerance;
 
-  v.planner_certificate = geometry::certify_path(problem.start, problem.goal, problem.disks, planner.points,
-                                                 options.certificate_tolerance);
+  v.planner_certificate =
+      geometry::certify_path(problem.start, problem.goal, problem.disks, planner.points, options.certificate_tolerance);
   v.feasible = exactly_feasible(v.planner_certificate);
   v.max_violation_m = v.feasible ? 0.0 : max_violation(problem, planner.points, v.planner_certificate);
   v.within_tolerance = v.planner_certificate.endpoints && v.planner_certificate.handover_regions.pass &&
@@ -163,8 +163,8 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
     std::vector<int> serving(legs);
     std::iota(serving.begin(), serving.end(), 0);
     core::nudge_into_serving_disks(reference, serving, problem.disks);
-    v.optimum_certificate = geometry::certify_path(problem.start, problem.goal, problem.disks, reference,
-                                                   options.certificate_tolerance);
+    v.optimum_certificate =
+        geometry::certify_path(problem.start, problem.goal, problem.disks, reference, options.certificate_tolerance);
     v.optimum_feasible = exactly_feasible(v.optimum_certificate);
     v.optimum_upper = geometry::polyline_length_enclosure(reference).upper;
   }

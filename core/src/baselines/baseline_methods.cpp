@@ -10,8 +10,9 @@ namespace cellfly::core::baselines {
 MethodDescription method1_method() {
   MethodDescription m;
   m.name = "method1";
-  m.summary = "baseline Method I of Zhang, Zeng and Zhang (2019): centre-distance Dijkstra picks one sequence, "
-              "handovers optimised exactly";
+  m.summary =
+      "baseline Method I of Zhang, Zeng and Zhang (2019): centre-distance Dijkstra picks one sequence, "
+      "handovers optimised exactly";
   m.make = [](const MethodParameters&) { return std::make_unique<Method1Planner>(); };
   return m;
 }
@@ -20,8 +21,9 @@ MethodDescription method2_method() {
   const Method2Options d;
   MethodDescription m;
   m.name = "method2";
-  m.summary = "baseline Method II of Zhang, Zeng and Zhang (2019): Q points per lens, joined when a disk contains "
-              "both, Dijkstra";
+  m.summary =
+      "baseline Method II of Zhang, Zeng and Zhang (2019): Q points per lens, joined when a disk contains "
+      "both, Dijkstra";
   m.parameters = {
       ParameterSpec::count("quantisation", d.quantisation, "quantisation points per handover region (Q)")
           .at_least(1)

@@ -32,12 +32,14 @@ std::vector<int> method1_sequence(const Scenario& sc, const AssociationGraph& gr
     if (d > dist[v]) continue;
     if (v == uf) break;
     if (v == u0) {
-      for (int s : graph.start_stations()) relax(v, static_cast<std::size_t>(s), (sc.stations[static_cast<std::size_t>(s)].position - sc.start).norm());
+      for (int s : graph.start_stations())
+        relax(v, static_cast<std::size_t>(s), (sc.stations[static_cast<std::size_t>(s)].position - sc.start).norm());
       continue;
     }
     const Vec2& g = sc.stations[v].position;
     if (graph.covers_goal(static_cast<int>(v))) relax(v, uf, (sc.goal - g).norm());
-    for (int w : graph.neighbours(static_cast<int>(v))) relax(v, static_cast<std::size_t>(w), (sc.stations[static_cast<std::size_t>(w)].position - g).norm());
+    for (int w : graph.neighbours(static_cast<int>(v)))
+      relax(v, static_cast<std::size_t>(w), (sc.stations[static_cast<std::size_t>(w)].position - g).norm());
   }
   std::vector<int> sequence;
   if (dist[uf] == inf) return sequence;

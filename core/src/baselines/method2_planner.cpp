@@ -38,7 +38,8 @@ std::vector<Vec2> quantise_lens(const Disk& a, const Disk& b, int q) {
 
 Method2Planner::Method2Planner(Method2Options options) : options_(options) {
   if (options_.quantisation < 1) {
-    throw std::invalid_argument("method2: the quantisation Q must be at least 1, got " + std::to_string(options_.quantisation));
+    throw std::invalid_argument("method2: the quantisation Q must be at least 1, got " +
+                                std::to_string(options_.quantisation));
   }
 }
 
@@ -48,8 +49,8 @@ constexpr std::size_t kStart = 0;
 constexpr std::size_t kGoal = 1;
 
 struct Graph {
-  std::vector<Vec2> points;                    // start, goal, quantised lens points
-  std::vector<std::vector<int>> point_disks;   // sorted disks containing each point
+  std::vector<Vec2> points;                       // start, goal, quantised lens points
+  std::vector<std::vector<int>> point_disks;      // sorted disks containing each point
   std::vector<std::vector<std::size_t>> members;  // points in each disk
 
   [[nodiscard]] std::vector<int> common(std::size_t a, std::size_t b) const {
@@ -108,7 +109,8 @@ void associate(const Scenario& sc, const Graph& g, const std::vector<std::size_t
     std::vector<int> disks = g.common(kept.back(), path[k]);
     if (!legs.empty()) {
       std::vector<int> shared;
-      std::set_intersection(legs.back().begin(), legs.back().end(), disks.begin(), disks.end(), std::back_inserter(shared));
+      std::set_intersection(legs.back().begin(), legs.back().end(), disks.begin(), disks.end(),
+                            std::back_inserter(shared));
       if (!shared.empty()) {
         kept.pop_back();
         legs.pop_back();
@@ -130,7 +132,8 @@ void associate(const Scenario& sc, const Graph& g, const std::vector<std::size_t
   for (std::size_t i = 0; i < sequence.size(); ++i) {
     for (std::size_t j = sequence.size(); j-- > i + 1;) {
       if (sequence[j] != sequence[i]) continue;
-      sequence.erase(sequence.begin() + static_cast<std::ptrdiff_t>(i + 1), sequence.begin() + static_cast<std::ptrdiff_t>(j + 1));
+      sequence.erase(sequence.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                     sequence.begin() + static_cast<std::ptrdiff_t>(j + 1));
       kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(i + 1), kept.begin() + static_cast<std::ptrdiff_t>(j + 1));
       break;
     }
@@ -154,8 +157,8 @@ PlanResult Method2Planner::plan(const Scenario& scenario) {
       for (int j : association.neighbours(static_cast<int>(i))) lenses += static_cast<std::size_t>(j) > i ? 1 : 0;
     }
     if (lenses > options_.max_points / q) {
-      throw LimitError("method2: " + std::to_string(lenses) + " lenses x Q = " + std::to_string(q) + " points exceed the limit of " +
-                       std::to_string(options_.max_points) + "; lower --q");
+      throw LimitError("method2: " + std::to_string(lenses) + " lenses x Q = " + std::to_string(q) +
+                       " points exceed the limit of " + std::to_string(options_.max_points) + "; lower --q");
     }
     Graph g;
     g.points = {scenario.start, scenario.goal};
@@ -163,7 +166,9 @@ PlanResult Method2Planner::plan(const Scenario& scenario) {
     for (std::size_t i = 0; i < association.size(); ++i) {
       for (int j : association.neighbours(static_cast<int>(i))) {
         if (static_cast<std::size_t>(j) <= i) continue;
-        for (const Vec2& p : quantise_lens(scenario.disk(i), scenario.disk(static_cast<std::size_t>(j)), options_.quantisation)) g.points.push_back(p);
+        for (const Vec2& p :
+             quantise_lens(scenario.disk(i), scenario.disk(static_cast<std::size_t>(j)), options_.quantisation))
+          g.points.push_back(p);
       }
     }
     const geometry::DiskIndex index(scenario.disks());
@@ -179,9 +184,9 @@ PlanResult Method2Planner::plan(const Scenario& scenario) {
     stats_.points = g.points.size() - 2;
     for (std::size_t c : count) stats_.edges += c * c;
     if (stats_.edges > options_.max_edges) {
-      throw LimitError("method2: the graph would have " + std::to_string(stats_.edges) + " edges (L = " +
-                       std::to_string(scenario.stations.size()) + ", Q = " + std::to_string(q) + "), more than the limit of " +
-                       std::to_string(options_.max_edges) + "; lower --q");
+      throw LimitError("method2: the graph would have " + std::to_string(stats_.edges) +
+                       " edges (L = " + std::to_string(scenario.stations.size()) + ", Q = " + std::to_string(q) +
+                       "), more than the limit of " + std::to_string(options_.max_edges) + "; lower --q");
     }
     g.members.resize(scenario.stations.size());
     for (std::size_t m = 0; m < count.size(); ++m) g.members[m].reserve(count[m]);

@@ -65,8 +65,8 @@ std::vector<Query> crossing_queries(const Scenario& sc, std::size_t count, std::
 std::vector<Query> mission_queries(const Scenario& sc, std::size_t count, double near, double far, std::uint64_t seed) {
   require_stations(sc, "mission queries");
   if (!(near >= 0.0) || !(far >= near) || !std::isfinite(far)) {
-    throw std::invalid_argument("mission queries: the distance band must satisfy 0 <= near <= far (got " + metres(near) +
-                                " to " + metres(far) + " m)");
+    throw std::invalid_argument("mission queries: the distance band must satisfy 0 <= near <= far (got " +
+                                metres(near) + " to " + metres(far) + " m)");
   }
   constexpr int kDraws = 100000;
   Rng rng(seed);
@@ -84,7 +84,8 @@ std::vector<Query> mission_queries(const Scenario& sc, std::size_t count, double
     }
     if (!found) {
       throw std::invalid_argument("mission queries: no station centre " + metres(near) + " to " + metres(far) +
-                                  " m from a start in " + std::to_string(kDraws) + " draws; the band does not fit this network");
+                                  " m from a start in " + std::to_string(kDraws) +
+                                  " draws; the band does not fit this network");
     }
   }
   return pairs;

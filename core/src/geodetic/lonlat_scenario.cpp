@@ -24,9 +24,9 @@ void check_reach(const GeodeticProjection& projection, Vec2 p, const std::string
   if (!(reach <= kMaxProjectionReach)) {
     std::ostringstream os;
     os.precision(9);
-    os << where << " = [" << p.x() << ", " << p.y() << "] is " << km(reach) << " from the centre of the network's projection ["
-       << projection.centre().x() << ", " << projection.centre().y() << "]: one projection reaches "
-       << km(kMaxProjectionReach) << " (split the network into regions)";
+    os << where << " = [" << p.x() << ", " << p.y() << "] is " << km(reach)
+       << " from the centre of the network's projection [" << projection.centre().x() << ", " << projection.centre().y()
+       << "]: one projection reaches " << km(kMaxProjectionReach) << " (split the network into regions)";
     throw ScenarioError(os.str());
   }
 }
@@ -34,7 +34,8 @@ void check_reach(const GeodeticProjection& projection, Vec2 p, const std::string
 // Every point of the scenario with its name in messages.
 template <class Visit>
 void for_each_point(Scenario& sc, Visit visit) {
-  for (std::size_t i = 0; i < sc.stations.size(); ++i) visit(sc.stations[i].position, "stations[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < sc.stations.size(); ++i)
+    visit(sc.stations[i].position, "stations[" + std::to_string(i) + "]");
   visit(sc.start, "start");
   visit(sc.goal, "goal");
   for (std::size_t i = 0; i < sc.queries.size(); ++i) {

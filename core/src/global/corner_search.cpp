@@ -134,8 +134,9 @@ SearchPath corner_search(const CornerSearchInput& in, QueryStats& stats) {
     // Only the taut turns (the label is v's shortest path so far: a shortest path that went on
     // from v otherwise could be cut short, so it would not go through v).
     const CornerRecord& r = records[v];
-    const auto all = std::span<const geometry::CornerEdge>(graph.edges).subspan(
-        static_cast<std::size_t>(r.edges_begin), static_cast<std::size_t>(records[v + 1].edges_begin - r.edges_begin));
+    const auto all = std::span<const geometry::CornerEdge>(graph.edges)
+                         .subspan(static_cast<std::size_t>(r.edges_begin),
+                                  static_cast<std::size_t>(records[v + 1].edges_begin - r.edges_begin));
     const auto run = geometry::CornerGraph::onward_run(all, r.free_angle, l.arrival);
     // What reaching each successor reads (its record, label and landmark row), asked for all
     // at once so that the misses overlap.

@@ -7,11 +7,13 @@ namespace cellfly::core::global {
 MethodDescription global_method() {
   MethodDescription m;
   m.name = "global";
-  m.summary = "exact shortest path in the coverage at network scale: a corner graph with landmark bounds, or an "
-              "any-angle interval search";
+  m.summary =
+      "exact shortest path in the coverage at network scale: a corner graph with landmark bounds, or an "
+      "any-angle interval search";
   m.parameters = {
-      ParameterSpec::choice("global_search", "auto", {"auto", "intervals", "corners"},
-                            "the search: auto takes the navigation mesh for one query and decides by the network for several"),
+      ParameterSpec::choice(
+          "global_search", "auto", {"auto", "intervals", "corners"},
+          "the search: auto takes the navigation mesh for one query and decides by the network for several"),
   };
   m.make = [](const MethodParameters& p) -> std::unique_ptr<Planner> {
     const std::string& search = p.choice("global_search");

@@ -36,7 +36,8 @@ double length_tolerance(const std::vector<Disk>& disks) {
 std::vector<std::pair<Vec2, Vec2>> disk_boxes(const geometry::CoverageDecomposition& dec) {
   std::vector<std::pair<Vec2, Vec2>> boxes;
   boxes.reserve(dec.station_count());
-  for (const Disk& d : dec.disks) boxes.emplace_back(d.center - Vec2(d.radius, d.radius), d.center + Vec2(d.radius, d.radius));
+  for (const Disk& d : dec.disks)
+    boxes.emplace_back(d.center - Vec2(d.radius, d.radius), d.center + Vec2(d.radius, d.radius));
   return boxes;
 }
 
@@ -71,14 +72,16 @@ void GlobalNetwork::build(const GlobalOptions& options) {
   component_ = components(dec_);
   if (options.search != GlobalOptions::Search::Intervals) {
     geometry::CornerGraphOptions graph;
-    if (options.search == GlobalOptions::Search::Corners) graph.max_steps_per_corner = std::numeric_limits<double>::infinity();
-    else graph.max_steps_per_corner = options.max_sweep_steps_per_corner;
+    if (options.search == GlobalOptions::Search::Corners)
+      graph.max_steps_per_corner = std::numeric_limits<double>::infinity();
+    else
+      graph.max_steps_per_corner = options.max_sweep_steps_per_corner;
     corners_ = geometry::build_corner_graph(dec_, tol_, graph);
   }
   if (corners_) {
     if (corners_->corner_count() >= options.landmarks_from_corners) {
-      const std::size_t count = options.landmarks ? *options.landmarks
-                                                  : automatic_landmark_count(*corners_, options.landmark_budget);
+      const std::size_t count =
+          options.landmarks ? *options.landmarks : automatic_landmark_count(*corners_, options.landmark_budget);
       landmarks_ = choose_landmarks(dec_, *corners_, tol_, count);
     }
     bridges_ = geometry::bridge_tree(dec_);
@@ -158,7 +161,8 @@ void GlobalNetwork::associate(const std::vector<Vec2>& bends, const std::vector<
       std::vector<int> candidates{cell};
       for (int pi : dec_.portals_of(cell)) {
         const geometry::Portal& portal = dec_.portals[static_cast<std::size_t>(pi)];
-        if (geometry::point_segment_distance(p, portal.end0, portal.end1) <= tol_) candidates.push_back(portal.other(cell));
+        if (geometry::point_segment_distance(p, portal.end0, portal.end1) <= tol_)
+          candidates.push_back(portal.other(cell));
       }
       const int next = detail::entering_cell(dec_, candidates, p, q, tol_);
       if (next != cell) {
@@ -372,8 +376,8 @@ detail::SearchPath GlobalNetwork::corner_path(const Vec2& start, const Vec2& goa
 
 std::size_t GlobalNetwork::memory_bytes() const {
   return dec_.memory_bytes() + (corners_ ? corners_->memory_bytes() : 0) + landmarks_.memory_bytes() +
-         corner_records_.capacity() * sizeof(CornerRecord) + nav_.memory_bytes() +
-         search_mesh_.memory_bytes() + bridges_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
+         corner_records_.capacity() * sizeof(CornerRecord) + nav_.memory_bytes() + search_mesh_.memory_bytes() +
+         bridges_.memory_bytes() + power_grid_.memory_bytes() + mesh_grid_.memory_bytes() +
          component_.capacity() * sizeof(int);
 }
 

@@ -29,8 +29,8 @@ struct Node {
   Vec2 root;
   double lo = 0.0;
   double hi = 1.0;
-  double g = 0.0;  // path length origin -> root
-  double f = 0.0;  // the key: g + a lower bound on root -> interval, plus the potential there
+  double g = 0.0;    // path length origin -> root
+  double f = 0.0;    // the key: g + a lower bound on root -> interval, plus the potential there
   int root_id = -1;  // -1 for the origin (see corner_id)
   int portal = -1;
   int next = -1;
@@ -255,13 +255,14 @@ class IntervalSearch {
   std::vector<Node>& nodes_;
   std::vector<OpenEntry>& open_;  // a binary heap (OpenOrder)
   int vertex_ids_ = 0;
-  std::vector<int> fresh_;  // nodes made by the last expansion, not yet on the open list
+  std::vector<int> fresh_;                               // nodes made by the last expansion, not yet on the open list
   std::unordered_map<std::uint64_t, double> full_view_;  // (root, cell) expanded whole, with g
-  std::vector<int> target_entries_;  // portals into target cells that have no other portal
+  std::vector<int> target_entries_;                      // portals into target cells that have no other portal
 
   // Slot of a corner id in the workspace: vertex ids first, then portal ends.
   [[nodiscard]] std::size_t slot(int id) const {
-    return id >= 0 ? static_cast<std::size_t>(id) : static_cast<std::size_t>(vertex_ids_) + static_cast<std::size_t>(-2 - id);
+    return id >= 0 ? static_cast<std::size_t>(id)
+                   : static_cast<std::size_t>(vertex_ids_) + static_cast<std::size_t>(-2 - id);
   }
 
   [[nodiscard]] const Portal& portal(int k) const { return mesh_.portals[static_cast<std::size_t>(k)]; }
@@ -377,7 +378,8 @@ class IntervalSearch {
     const double via = best_via(root, a, b, target_).h;  // least |root X| + |X target|
     const double through_root = 0.5 * (via - (root - origin_).norm());
     const double near = geometry::point_segment_distance(root, a, b);
-    const double through_ends = 0.5 * (via + near) - 0.25 * ((a - origin_).norm() + (b - origin_).norm() + (b - a).norm());
+    const double through_ends =
+        0.5 * (via + near) - 0.25 * ((a - origin_).norm() + (b - origin_).norm() + (b - a).norm());
     return std::max(through_root, through_ends);
   }
 

@@ -38,8 +38,8 @@ struct Work {
 };
 
 // Shortest-path distances in the coverage from corner `source` to every corner, into work.d.
-void distances_from(const geometry::CoverageDecomposition& dec, const geometry::CornerGraph& graph, double tol, int source,
-                    Work& work) {
+void distances_from(const geometry::CoverageDecomposition& dec, const geometry::CornerGraph& graph, double tol,
+                    int source, Work& work) {
   std::vector<Node>& nodes = work.nodes;
   std::vector<double>& d = work.d;
   for (Node& x : nodes) x.bend = Landmarks::kUnreached;

@@ -11,8 +11,8 @@ using geometry::Vec2;
 /// The power cells a straight leg p -> q passes through, in order, and the points where it
 /// crosses from one to the next (on their portal): the nearest-GBS association along the leg.
 struct LegCells {
-  std::vector<int> cells;        ///< first the cell the leg starts in
-  std::vector<Vec2> crossings;   ///< cells.size() - 1 points
+  std::vector<int> cells;       ///< first the cell the leg starts in
+  std::vector<Vec2> crossings;  ///< cells.size() - 1 points
 };
 
 /// Of the cells whose closure holds p (`candidates`), the one the leg p -> q enters: least

@@ -34,7 +34,8 @@ class RadixHeap {
       const auto i = static_cast<std::size_t>(__builtin_ctzll(filled_)) + 1;
       std::vector<Entry>& from = buckets_[i];
       filled_ &= filled_ - 1;
-      last_ = std::min_element(from.begin(), from.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; })->key;
+      last_ =
+          std::min_element(from.begin(), from.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; })->key;
       for (const Entry& e : from) put(e);  // each into a bucket below i
       from.clear();
     }

@@ -16,8 +16,9 @@ struct SearchPath {
   /// Drops repeated points (within tol) from the bends, keeping start and goal even when they
   /// coincide.
   void drop_repeated_bends(double tol, const Vec2& goal) {
-    bends.erase(std::unique(bends.begin(), bends.end(), [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= tol; }),
-                bends.end());
+    bends.erase(
+        std::unique(bends.begin(), bends.end(), [&](const Vec2& x, const Vec2& y) { return (x - y).norm() <= tol; }),
+        bends.end());
     if (bends.size() == 1) bends.push_back(goal);  // start == goal
   }
 };

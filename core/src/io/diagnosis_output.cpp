@@ -62,8 +62,8 @@ std::string diagnosis_text(const InfeasibilityDiagnosis& d, const Scenario& sc) 
   std::ostringstream os;
   os << std::fixed << std::setprecision(1);
   auto nearest = [&](const char* what, const NearestCoverage& n) {
-    os << what << " uncovered: " << n.distance << " m from the coverage of " << id(sc, n.station) << " (nearest covered point "
-       << point_text(n.point, sc) << ")\n";
+    os << what << " uncovered: " << n.distance << " m from the coverage of " << id(sc, n.station)
+       << " (nearest covered point " << point_text(n.point, sc) << ")\n";
   };
   if (d.start) nearest("start", *d.start);
   if (d.goal) nearest("goal", *d.goal);

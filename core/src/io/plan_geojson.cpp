@@ -51,7 +51,8 @@ nlohmann::json plan_geojson(const Scenario& sc, const std::vector<const PlanResu
   json features = json::array();
   if (disks) {
     for (const Station& s : sc.stations) {
-      features.push_back(feature(disk_polygon(at, s), {{"feature", "coverage"}, {"station", s.id}, {"radius", s.radius}}));
+      features.push_back(
+          feature(disk_polygon(at, s), {{"feature", "coverage"}, {"station", s.id}, {"radius", s.radius}}));
     }
   }
   for (const PlanResult* r : plans) {

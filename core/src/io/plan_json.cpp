@@ -37,7 +37,8 @@ void add_outage_json(nlohmann::json& out, const OutageReport& o, bool feasible) 
   using nlohmann::json;
   json pieces = json::array();
   for (const OutagePiece& p : o.pieces) {
-    pieces.push_back({{"from", to_json(p.from)}, {"to", to_json(p.to)}, {"length", p.length}, {"duration", p.duration}});
+    pieces.push_back(
+        {{"from", to_json(p.from)}, {"to", to_json(p.to)}, {"length", p.length}, {"duration", p.duration}});
   }
   out["outages"] = pieces;
   out["outage_max_duration"] = feasible ? json(o.max_duration) : json(nullptr);

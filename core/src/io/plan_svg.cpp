@@ -49,7 +49,8 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
   const bool label_handovers = handovers <= kMaxHandoverLabels;
 
   for (const Station& s : sc.stations) {
-    svg.circle(s.position, s.radius, "fill=\"#4a90d9\" fill-opacity=\"0.10\" stroke=\"#4a90d9\" stroke-opacity=\"0.6\" stroke-width=\"1\"");
+    svg.circle(s.position, s.radius,
+               "fill=\"#4a90d9\" fill-opacity=\"0.10\" stroke=\"#4a90d9\" stroke-opacity=\"0.6\" stroke-width=\"1\"");
   }
   for (const Station& s : sc.stations) {
     svg.dot(s.position, many ? 1.0 : 3.0, "fill=\"#1b4f8a\"");
@@ -57,7 +58,9 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
   }
 
   for (const std::vector<Vec2>& h : highlights) {
-    svg.polyline(h, "stroke=\"#ff00ff\" stroke-opacity=\"0.6\" stroke-width=\"9\" stroke-linecap=\"round\" stroke-linejoin=\"round\"");
+    svg.polyline(h,
+                 "stroke=\"#ff00ff\" stroke-opacity=\"0.6\" stroke-width=\"9\" stroke-linecap=\"round\" "
+                 "stroke-linejoin=\"round\"");
   }
   for (std::size_t i = 0; i < plans.size(); ++i) {
     const PlanResult& r = *plans[i].plan;
@@ -68,7 +71,8 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
       if (r.outage) {
         for (const OutagePiece& piece : r.outage->pieces) {
           svg.polyline({piece.from, piece.to}, "stroke=\"white\" stroke-width=\"3.5\"");
-          svg.polyline({piece.from, piece.to}, "stroke=\"" + colour + "\" stroke-width=\"2.5\" stroke-dasharray=\"7 5\"");
+          svg.polyline({piece.from, piece.to},
+                       "stroke=\"" + colour + "\" stroke-width=\"2.5\" stroke-dasharray=\"7 5\"");
         }
       }
       for (const Handover& h : r.handovers) {
@@ -77,7 +81,8 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
                 turning ? "fill=\"" + colour + "\" stroke=\"#222\" stroke-width=\"1\""
                         : "fill=\"white\" stroke=\"" + colour + "\" stroke-width=\"2\"");
         if (label_handovers && h.from >= 0 && h.to >= 0) {
-          svg.text(h.point, handover_label(sc, h), std::string(kFont) + "font-size=\"10\" fill=\"" + colour + "\"", {6, 14});
+          svg.text(h.point, handover_label(sc, h), std::string(kFont) + "font-size=\"10\" fill=\"" + colour + "\"",
+                   {6, 14});
         }
       }
     }
@@ -106,7 +111,8 @@ std::string plan_svg(const Scenario& sc, const std::vector<PlanDrawing>& plans, 
   svg.screen_text({58, y}, "non-turning handover", std::string(kFont) + "font-size=\"12\" fill=\"#222\"");
   svg.screen_text({20, y}, "\u25CB", std::string(kFont) + "font-size=\"14\" fill=\"#444\"");
   if (!title.empty()) {
-    svg.screen_text({svg.width() / 2 - 150, 30}, title, std::string(kFont) + "font-size=\"16\" font-weight=\"bold\" fill=\"#222\"");
+    svg.screen_text({svg.width() / 2 - 150, 30}, title,
+                    std::string(kFont) + "font-size=\"16\" font-weight=\"bold\" fill=\"#222\"");
   }
   svg.scale_bar();
   return svg.str();

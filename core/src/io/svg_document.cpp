@@ -49,8 +49,8 @@ void SvgDocument::line(const Vec2& a, const Vec2& b, const std::string& style) {
 }
 
 void SvgDocument::screen_line(Vec2 a, Vec2 b, const std::string& style) {
-  body_ << "<line x1=\"" << a.x() << "\" y1=\"" << a.y() << "\" x2=\"" << b.x() << "\" y2=\"" << b.y() << "\" "
-        << style << "/>\n";
+  body_ << "<line x1=\"" << a.x() << "\" y1=\"" << a.y() << "\" x2=\"" << b.x() << "\" y2=\"" << b.y() << "\" " << style
+        << "/>\n";
 }
 
 void SvgDocument::polyline(const std::vector<Vec2>& points, const std::string& style) {
@@ -67,13 +67,12 @@ void SvgDocument::text(const Vec2& at, const std::string& content, const std::st
 }
 
 void SvgDocument::screen_text(Vec2 px, const std::string& content, const std::string& style) {
-  body_ << "<text x=\"" << px.x() << "\" y=\"" << px.y() << "\" " << style << ">" << xml_escape(content)
-        << "</text>\n";
+  body_ << "<text x=\"" << px.x() << "\" y=\"" << px.y() << "\" " << style << ">" << xml_escape(content) << "</text>\n";
 }
 
 void SvgDocument::screen_rect(Vec2 px, Vec2 size, const std::string& style) {
-  body_ << "<rect x=\"" << px.x() << "\" y=\"" << px.y() << "\" width=\"" << size.x() << "\" height=\""
-        << size.y() << "\" " << style << "/>\n";
+  body_ << "<rect x=\"" << px.x() << "\" y=\"" << px.y() << "\" width=\"" << size.x() << "\" height=\"" << size.y()
+        << "\" " << style << "/>\n";
 }
 
 void SvgDocument::scale_bar() {

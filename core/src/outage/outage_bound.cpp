@@ -81,7 +81,7 @@ double outage_lower_bound(const OutageSequenceProblem& p, const std::vector<Vec2
   CGAL::Protect_FPU_rounding<true> upward;
   const IV s = iv(p.start);
   auto point_disk = [&](std::size_t i) { return p.disks[i / 2]; };
-  const std::size_t last = legs;  // the goal is point `legs`
+  const std::size_t last = legs;                     // the goal is point `legs`
   I sum = dot(iv(y[legs - 1]), sub(iv(p.goal), s));  // y_M . (goal - start); the start is the origin
   for (std::size_t i = 1; i < last; ++i) {
     const Disk d = point_disk(i);

@@ -8,11 +8,13 @@ MethodDescription outage_method() {
   const OutageSearchOptions d;
   MethodDescription m;
   m.name = "outage";
-  m.summary = "exact shortest path that may leave the coverage within the scenario's outage limits "
-              "(--max-outage, --total-outage): branch and bound over the outage graph, exact per-sequence solve";
+  m.summary =
+      "exact shortest path that may leave the coverage within the scenario's outage limits "
+      "(--max-outage, --total-outage): branch and bound over the outage graph, exact per-sequence solve";
   m.parameters = {
-      ParameterSpec::on_off("branch_and_bound", d.branch_and_bound,
-                            "branch and bound: prune partial sequences by a lower bound (off: enumerate every sequence)")
+      ParameterSpec::on_off(
+          "branch_and_bound", d.branch_and_bound,
+          "branch and bound: prune partial sequences by a lower bound (off: enumerate every sequence)")
           .with_flag("no-bound"),
       ParameterSpec::count("max_sequences", static_cast<long long>(d.max_sequences),
                            "cap on candidate sequences evaluated")

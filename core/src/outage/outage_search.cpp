@@ -50,8 +50,10 @@ class Search {
       for (int s : p.sequence) in_sequence_[static_cast<std::size_t>(s)] = 1;
       for (int j : graph_[static_cast<std::size_t>(p.sequence.back())]) {
         if (in_sequence_[static_cast<std::size_t>(j)]) continue;
-        Partial child{p.sequence, p.gaps + gap(sc_.disk(static_cast<std::size_t>(p.sequence.back())),
-                                               sc_.disk(static_cast<std::size_t>(j))), p.bound};
+        Partial child{
+            p.sequence,
+            p.gaps + gap(sc_.disk(static_cast<std::size_t>(p.sequence.back())), sc_.disk(static_cast<std::size_t>(j))),
+            p.bound};
         if (child.gaps > o_.limits.total) continue;
         child.sequence.push_back(j);
         consider(std::move(child));

@@ -16,9 +16,7 @@ namespace {
 using Mat2 = Eigen::Matrix2d;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double gap(const Disk& a, const Disk& b) {
-  return std::max(0.0, (a.center - b.center).norm() - a.radius - b.radius);
-}
+double gap(const Disk& a, const Disk& b) { return std::max(0.0, (a.center - b.center).norm() - a.radius - b.radius); }
 
 // r^2 - |x - c|^2 as (r - rho)(r + rho), accurate near the circle.
 double disk_slack(const Disk& d, const Vec2& x) {
@@ -87,7 +85,8 @@ class OutageBarrier {
   void start_strictly_inside() {
     double gaps = 0.0;
     for (std::size_t k = 1; k < n_; ++k) gaps += gap(p_.disks[k - 1], p_.disks[k]);
-    const double spare_total = std::isfinite(p_.limits.total) ? (p_.limits.total - gaps) / static_cast<double>(n_ - 1) : kInf;
+    const double spare_total =
+        std::isfinite(p_.limits.total) ? (p_.limits.total - gaps) / static_cast<double>(n_ - 1) : kInf;
     for (std::size_t k = 1; k < n_; ++k) {
       const Disk& a = p_.disks[k - 1];
       const Disk& b = p_.disks[k];
@@ -121,8 +120,7 @@ class OutageBarrier {
     std::vector<Vec2> y(m_);
     std::vector<char> accurate(m_, 1);
     const double scale = length() + p_.disks.front().radius;
-    const double total_multiplier =
-        std::isfinite(p_.limits.total) && n_ > 1 ? mu_ / total_slack(tau_) : 0.0;
+    const double total_multiplier = std::isfinite(p_.limits.total) && n_ > 1 ? mu_ / total_slack(tau_) : 0.0;
     for (std::size_t j = 1; j <= m_; ++j) {
       const Vec2 d = x_[j] - x_[j - 1];
       if (directions && d.norm() > 0.0) {
@@ -340,12 +338,14 @@ bool outage_sequence_feasible(const OutageSequenceProblem& p, bool goal_anywhere
 
 OutageOptimum solve_outage_sequence(const OutageSequenceProblem& p, const OutageSolveOptions& options) {
   if (p.disks.empty()) throw std::invalid_argument("solve_outage_sequence: empty sequence");
-  if (!p.disks.front().contains(p.start)) throw std::invalid_argument("solve_outage_sequence: the start is outside the first disk");
+  if (!p.disks.front().contains(p.start))
+    throw std::invalid_argument("solve_outage_sequence: the start is outside the first disk");
   if (p.limits.zero()) return solve_with_zero_tolerance(p, options);
   double gaps = 0.0;
   for (std::size_t k = 1; k < p.disks.size(); ++k) {
     const double g = gap(p.disks[k - 1], p.disks[k]);
-    if (!(g < p.limits.max_piece)) throw std::invalid_argument("solve_outage_sequence: a gap is not below the outage limit");
+    if (!(g < p.limits.max_piece))
+      throw std::invalid_argument("solve_outage_sequence: a gap is not below the outage limit");
     gaps += g;
   }
   if (p.disks.size() > 1 && !(gaps < p.limits.total)) {
@@ -373,8 +373,8 @@ OutageOptimum solve_outage_sequence(const OutageSequenceProblem& p, const Outage
   out.points.back() = p.goal;
   out.length = 0.0;
   for (std::size_t j = 1; j < out.points.size(); ++j) out.length += (out.points[j] - out.points[j - 1]).norm();
-  const double proved = barrier.dual().empty() ? -std::numeric_limits<double>::infinity()
-                                               : outage_lower_bound(p, barrier.dual());
+  const double proved =
+      barrier.dual().empty() ? -std::numeric_limits<double>::infinity() : outage_lower_bound(p, barrier.dual());
   out.lower_bound = std::min(proved, out.length);
   out.certified = out.length - out.lower_bound <= options.gap_tolerance * out.length;
   return out;

@@ -44,8 +44,8 @@ std::optional<Chord> chord_in_lens(const PreparedLens& prepared, const Vec2& p, 
 
 // Moves u to a minimiser of |u - p| + |u - q| over the lens, given p in disk a and q in
 // disk b; keeps u when the move would lengthen the path (rounding).
-bool update_handover(const PreparedLens& prepared, const Vec2& p, const Vec2& q, Boundary boundary,
-                     double current, Vec2& u) {
+bool update_handover(const PreparedLens& prepared, const Vec2& p, const Vec2& q, Boundary boundary, double current,
+                     Vec2& u) {
   if (const auto chord = chord_in_lens(prepared, p, q)) {
     // Any chord point costs |q - p|; the sweep's boundary picks which one.
     if ((q - p).norm() > current) return false;

@@ -8,14 +8,16 @@ MethodDescription paper_method() {
   const SequenceSearchOptions d;
   MethodDescription m;
   m.name = "paper";
-  m.summary = "the paper's Algorithm 1 (Yang et al. 2021): sequence search with branch and bound, alternating "
-              "handover iteration";
+  m.summary =
+      "the paper's Algorithm 1 (Yang et al. 2021): sequence search with branch and bound, alternating "
+      "handover iteration";
   m.parameters = {
       ParameterSpec::real("tolerance", d.iteration.tolerance, "relative stopping tolerance of the handover iteration")
           .above(0.0),
       ParameterSpec::count("max_iterations", d.iteration.max_iterations, "cap on sweeps per sequence").at_least(1),
-      ParameterSpec::on_off("branch_and_bound", d.branch_and_bound,
-                            "branch and bound: prune partial sequences by a lower bound (off: enumerate every sequence)")
+      ParameterSpec::on_off(
+          "branch_and_bound", d.branch_and_bound,
+          "branch and bound: prune partial sequences by a lower bound (off: enumerate every sequence)")
           .with_flag("no-bound"),
       ParameterSpec::on_off("optimum_floor", d.optimum_floor,
                             "the union-optimum floor: bound sequences below by the union's optimum and seed its "

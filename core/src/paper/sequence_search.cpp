@@ -30,7 +30,7 @@ struct Partial {
   std::vector<Vec2> handovers;  // u_1..u_{k-1} of the relaxed prefix, for warm starts
   double bound = 0.0;
   double proved = 0.0;  // the prefix bound alone (directed rounding), without the floor
-  long rank = 0;  // the bound quantised to kPruneMargin of the start-goal scale, for ordering
+  long rank = 0;        // the bound quantised to kPruneMargin of the start-goal scale, for ordering
 };
 
 // Smallest bound first; among bounds equal to the pruning margin, the shorter sequence first:
@@ -73,9 +73,7 @@ class Search {
 
   // A partial sequence is dropped when no completion can beat the best by more than
   // kPruneMargin relative: the answer is then within that margin of the exhaustive one.
-  [[nodiscard]] bool cannot_beat_best(double bound) const {
-    return bound >= best_length() * (1.0 - kPruneMargin);
-  }
+  [[nodiscard]] bool cannot_beat_best(double bound) const { return bound >= best_length() * (1.0 - kPruneMargin); }
 
   void evaluate(const std::vector<int>& sequence) {
     if (result_.evaluated.size() >= options_.max_sequences) {
@@ -203,10 +201,10 @@ class Search {
         std::vector<int> seq = node->sequence;
         seq.push_back(next);
         std::vector<Vec2> warm = node->handovers;
-        warm.push_back(geometry::Lens{sc_.disk(static_cast<std::size_t>(last)),
-                                      sc_.disk(static_cast<std::size_t>(next))}
-                           .centre_line_ends(sc_.goal - sc_.start)
-                           .on_a);
+        warm.push_back(
+            geometry::Lens{sc_.disk(static_cast<std::size_t>(last)), sc_.disk(static_cast<std::size_t>(next))}
+                .centre_line_ends(sc_.goal - sc_.start)
+                .on_a);
         auto child = make_partial(std::move(seq), &warm);
         if (cannot_beat_best(child->bound)) {
           ++result_.pruned;

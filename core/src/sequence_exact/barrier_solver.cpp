@@ -85,7 +85,8 @@ class Barrier {
     auto push = [&](std::size_t k, Vec2& out) {
       if (fixed_[k]) return false;
       Vec2 g(0.0, 0.0);
-      for (const Disk* d : {&p_.disks[k - 1], &p_.disks[k]}) g += mu_ * 2.0 * (u_[k] - d->center) / disk_slack(*d, u_[k]);
+      for (const Disk* d : {&p_.disks[k - 1], &p_.disks[k]})
+        g += mu_ * 2.0 * (u_[k] - d->center) / disk_slack(*d, u_[k]);
       out = g;
       return true;
     };
@@ -121,7 +122,7 @@ class Barrier {
       const double q0 = std::sqrt(mu_ * mu_ + d0.squaredNorm());
       const double q1 = std::sqrt(mu_ * mu_ + d1.squaredNorm());
       const double dt = (d1 - d0).dot(d1 + d0) / (q0 + q1);  // t1 - t0
-      df += dt - mu_ * std::log1p(dt / (mu_ + q0));           // t - mu log(2 mu t)
+      df += dt - mu_ * std::log1p(dt / (mu_ + q0));          // t - mu log(2 mu t)
     }
     for (std::size_t k = 1; k < n_; ++k) {
       if (fixed_[k]) continue;

@@ -40,7 +40,8 @@ class Graph {
   [[nodiscard]] std::size_t size() const { return nodes_.size(); }
 
   // Parameters at which pq meets lenses from+1..to-1 in order (greedy earliest), or nothing.
-  [[nodiscard]] std::optional<std::vector<double>> pass(const Vec2& p, const Vec2& q, std::size_t from, std::size_t to) const {
+  [[nodiscard]] std::optional<std::vector<double>> pass(const Vec2& p, const Vec2& q, std::size_t from,
+                                                        std::size_t to) const {
     std::vector<double> at;
     double s = 0.0;
     for (std::size_t k = from + 1; k < to; ++k) {

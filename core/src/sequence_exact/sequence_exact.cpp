@@ -19,8 +19,10 @@ namespace {
 
 void check_feasible(const SequenceProblem& p) {
   if (p.disks.empty()) throw std::invalid_argument("solve_sequence_exactly: empty sequence");
-  if (!p.disks.front().contains(p.start)) throw std::invalid_argument("solve_sequence_exactly: the start is outside the first disk");
-  if (!p.disks.back().contains(p.goal)) throw std::invalid_argument("solve_sequence_exactly: the goal is outside the last disk");
+  if (!p.disks.front().contains(p.start))
+    throw std::invalid_argument("solve_sequence_exactly: the start is outside the first disk");
+  if (!p.disks.back().contains(p.goal))
+    throw std::invalid_argument("solve_sequence_exactly: the goal is outside the last disk");
   for (std::size_t k = 1; k < p.disks.size(); ++k) {
     if (!geometry::disks_overlap(p.disks[k - 1], p.disks[k])) {
       throw std::invalid_argument("solve_sequence_exactly: disks " + std::to_string(k - 1) + " and " +

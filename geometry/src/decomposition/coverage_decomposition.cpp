@@ -35,15 +35,15 @@ namespace cellfly::geometry {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel,
-                                                               CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
+using VertexBase =
+    CGAL::Triangulation_vertex_base_with_info_2<int, Kernel, CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
 // Per face: its index, and the portal of each of its three edges (-1 for none).
 struct FaceData {
   int index = -1;
   std::array<int, 3> portal{-1, -1, -1};
 };
-using FaceBase = CGAL::Triangulation_face_base_with_info_2<FaceData, Kernel,
-                                                           CGAL::Regular_triangulation_face_base_2<Kernel>>;
+using FaceBase =
+    CGAL::Triangulation_face_base_with_info_2<FaceData, Kernel, CGAL::Regular_triangulation_face_base_2<Kernel>>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Regular = CGAL::Regular_triangulation_2<Kernel, Tds>;
 // Equal radii make the power diagram the Voronoi diagram: the Delaunay triangulation, cheaper to
@@ -58,12 +58,10 @@ Regular::Weighted_point site_of(const Disk& d, const Regular*) {
 }
 Delaunay::Point site_of(const Disk& d, const Delaunay*) { return {d.center.x(), d.center.y()}; }
 
-
 void validate(const std::vector<Disk>& disks) {
   for (std::size_t i = 0; i < disks.size(); ++i) {
     const Disk& d = disks[i];
-    if (!std::isfinite(d.center.x()) || !std::isfinite(d.center.y()) || !std::isfinite(d.radius) ||
-        d.radius < 0.0) {
+    if (!std::isfinite(d.center.x()) || !std::isfinite(d.center.y()) || !std::isfinite(d.radius) || d.radius < 0.0) {
       throw std::invalid_argument("decompose_coverage: disk " + std::to_string(i) +
                                   " has a non-finite centre or a negative or non-finite radius");
     }
@@ -92,8 +90,7 @@ std::vector<int> representatives(const std::vector<Disk>& disks) {
       const int b = order[m];
       const Disk& db = disks[static_cast<std::size_t>(b)];
       if (db.center.x() - da.center.x() > window) break;
-      if (rep[static_cast<std::size_t>(b)] == b &&
-          intersect_circles(da, db).relation == CircleRelation::Coincident) {
+      if (rep[static_cast<std::size_t>(b)] == b && intersect_circles(da, db).relation == CircleRelation::Coincident) {
         rep[static_cast<std::size_t>(b)] = a;
       }
     }
@@ -344,7 +341,9 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   }
   Triangulation rt;
   rt.insert(sites.begin(), sites.end());
-  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
+  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& {
+    return disks[static_cast<std::size_t>(v->info())];
+  };
   // A disk inside a neighbour's (touching it or not) adds nothing to the coverage, but a cell
   // of it that only touches its neighbours (internal tangency: a single point) would split
   // the cells around it: it is left out, its neighbour standing for it.
@@ -383,7 +382,8 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       }
       out.representative[static_cast<std::size_t>(v->info())] = rep;
     }
-    std::sort(inside.begin(), inside.end(), [](const auto& x, const auto& y) { return x.first->info() < y.first->info(); });
+    std::sort(inside.begin(), inside.end(),
+              [](const auto& x, const auto& y) { return x.first->info() < y.first->info(); });
     for (const auto& [v, container] : inside) {
       (void)container;
       rt.remove(v);
@@ -394,7 +394,8 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   // from the face of lower address, so its own order and direction depend on the memory
   // layout, and with them the portals' numbering and the last bits of their ends.
   auto stations_of = [](const typename Triangulation::Edge& e) {
-    return std::make_pair(e.first->vertex(Triangulation::ccw(e.second))->info(), e.first->vertex(Triangulation::cw(e.second))->info());
+    return std::make_pair(e.first->vertex(Triangulation::ccw(e.second))->info(),
+                          e.first->vertex(Triangulation::cw(e.second))->info());
   };
   // Each pair of stations has at most one edge: sorted by the pair (lower station, then
   // higher), read once per edge. Placed by buckets of the lower station (two passes, linear
@@ -416,7 +417,8 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
     }
   }
   for (std::size_t k = 0; k < disks.size(); ++k) {
-    std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k]), keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k + 1]),
+    std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k]),
+              keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k + 1]),
               [](const auto& x, const auto& y) { return x.first < y.first; });
   }
   std::vector<std::size_t>().swap(bucket);
@@ -477,8 +479,9 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
     }
   }
   auto end_of = [&](typename Triangulation::Face_handle f) {
-    return rt.is_infinite(f) ? EdgeEnd{}
-                             : face_end[static_cast<std::size_t>(face_class[static_cast<std::size_t>(f->info().index)])];
+    return rt.is_infinite(f)
+               ? EdgeEnd{}
+               : face_end[static_cast<std::size_t>(face_class[static_cast<std::size_t>(f->info().index)])];
   };
 
   reserve_in_huge_pages(out.portals, 3 * sites.size());
@@ -553,7 +556,8 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
     DisjointSets by_portals(disks.size());
     for (const Portal& p : out.portals) by_portals.join_into(p.cell_a, p.cell_b);
     std::vector<char> has_portal(disks.size(), 0);
-    for (const Portal& p : out.portals) has_portal[static_cast<std::size_t>(p.cell_a)] = has_portal[static_cast<std::size_t>(p.cell_b)] = 1;
+    for (const Portal& p : out.portals)
+      has_portal[static_cast<std::size_t>(p.cell_a)] = has_portal[static_cast<std::size_t>(p.cell_b)] = 1;
     for (const auto& [a, b] : without_portal) {  // the others are joined by their own portal
       // A station without portals has an empty cell (its disk is covered by others) or is a
       // whole disk touching none: no component of its own to compare.
@@ -598,7 +602,8 @@ CoverageDecomposition decompose_coverage(const std::vector<Disk>& disks) {
   out.representative = representatives(disks);
   out.has_cell.assign(disks.size(), 0);
   out.isolated.assign(disks.size(), 0);
-  const bool equal_radii = std::all_of(disks.begin(), disks.end(), [&](const Disk& d) { return d.radius == disks.front().radius; });
+  const bool equal_radii =
+      std::all_of(disks.begin(), disks.end(), [&](const Disk& d) { return d.radius == disks.front().radius; });
   if (equal_radii) {
     triangulate<Delaunay>(disks, out);
   } else {

@@ -31,9 +31,11 @@ struct FaceData {
   int level = -1;  // nesting level: odd inside the domain
   int cell = -1;   // mesh cell of a domain triangle
 };
-using FaceBase = CGAL::Constrained_triangulation_face_base_2<Kernel, CGAL::Triangulation_face_base_with_info_2<FaceData, Kernel>>;
+using FaceBase =
+    CGAL::Constrained_triangulation_face_base_2<Kernel, CGAL::Triangulation_face_base_with_info_2<FaceData, Kernel>>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds,
+                                                       CGAL::No_constraint_intersection_requiring_constructions_tag>;
 using Point = Cdt::Point;
 
 // An arc of circle `station` from corner `from` to corner `to`, counter-clockwise around its
@@ -103,8 +105,7 @@ bool NavigationMesh::contains(int cell, const Vec2& p, double tol) const {
       const Vec2 d = c.pts[1] - c.pts[0];
       return cross(d, p - c.pts[0]) <= tol * d.norm();
     }
-    case Kind::Disk:
-      return (p - c.pts[2]).norm() <= c.radius + tol;
+    case Kind::Disk: return (p - c.pts[2]).norm() <= c.radius + tol;
   }
   return false;
 }
@@ -149,8 +150,12 @@ struct BoundaryArcs {
 
 // Stage 2. Arcs between consecutive portals of each cell that meet at corners; whole disks.
 BoundaryArcs boundary_arcs(const CoverageDecomposition& dec, const std::vector<int>& end_vertex) {
-  auto first_vertex = [&](int k, int cell) { return end_vertex[2 * static_cast<std::size_t>(k) + (dec.first_end_is_end0(k, cell) ? 0 : 1)]; };
-  auto last_vertex = [&](int k, int cell) { return end_vertex[2 * static_cast<std::size_t>(k) + (dec.first_end_is_end0(k, cell) ? 1 : 0)]; };
+  auto first_vertex = [&](int k, int cell) {
+    return end_vertex[2 * static_cast<std::size_t>(k) + (dec.first_end_is_end0(k, cell) ? 0 : 1)];
+  };
+  auto last_vertex = [&](int k, int cell) {
+    return end_vertex[2 * static_cast<std::size_t>(k) + (dec.first_end_is_end0(k, cell) ? 1 : 0)];
+  };
   BoundaryArcs out;
   for (std::size_t c = 0; c < dec.station_count(); ++c) {
     if (!dec.has_cell[c]) continue;
@@ -166,7 +171,8 @@ BoundaryArcs boundary_arcs(const CoverageDecomposition& dec, const std::vector<i
       const int from = last_vertex(p, cell);
       if (from < 0) continue;  // the portals meet at a power vertex inside the coverage
       const int to = first_vertex(q, cell);
-      if (to < 0) throw std::logic_error("navigation mesh: an arc of station " + std::to_string(c) + " ends inside the coverage");
+      if (to < 0)
+        throw std::logic_error("navigation mesh: an arc of station " + std::to_string(c) + " ends inside the coverage");
       out.arcs.push_back({cell, from, to, q});
     }
   }
@@ -189,8 +195,9 @@ void triangulate_corners(const std::vector<Vec2>& vertices, std::vector<Arc>& ar
   for (std::size_t v = 0; v < vertices.size(); ++v) {
     points.emplace_back(Point(vertices[v].x(), vertices[v].y()), static_cast<int>(v));
   }
-  CGAL::spatial_sort(points.begin(), points.end(),
-                     CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>());
+  CGAL::spatial_sort(
+      points.begin(), points.end(),
+      CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>());
   t.handle.resize(vertices.size());
   t.alias.resize(vertices.size());
   Cdt::Face_handle hint;
@@ -213,11 +220,13 @@ void triangulate_corners(const std::vector<Vec2>& vertices, std::vector<Arc>& ar
   }
   std::sort(chords.begin(), chords.end());
   for (std::size_t k = 1; k < chords.size(); ++k) {
-    if (chords[k] == chords[k - 1] && (t.doubled.empty() || t.doubled.back() != chords[k])) t.doubled.push_back(chords[k]);
+    if (chords[k] == chords[k - 1] && (t.doubled.empty() || t.doubled.back() != chords[k]))
+      t.doubled.push_back(chords[k]);
   }
   try {
     for (const Arc& a : arcs) {
-      if (a.from != a.to) t.cdt.insert_constraint(t.handle[static_cast<std::size_t>(a.from)], t.handle[static_cast<std::size_t>(a.to)]);
+      if (a.from != a.to)
+        t.cdt.insert_constraint(t.handle[static_cast<std::size_t>(a.from)], t.handle[static_cast<std::size_t>(a.to)]);
     }
   } catch (const Cdt::Intersection_of_constraints_exception&) {
     throw std::logic_error("navigation mesh: two chords of the coverage boundary cross");
@@ -278,8 +287,8 @@ std::vector<std::pair<long long, int>> add_domain_triangles(Cdt& cdt, std::size_
 // side, or to the cap across a doubled chord. Returns, for each (portal, side), the cell that
 // reaches the portal's first end from that side.
 std::vector<int> add_caps(const CoverageDecomposition& dec, const std::vector<Arc>& arcs,
-                          const std::vector<long long>& doubled, const std::vector<std::pair<long long, int>>& chord_side,
-                          NavigationMesh& mesh) {
+                          const std::vector<long long>& doubled,
+                          const std::vector<std::pair<long long, int>>& chord_side, NavigationMesh& mesh) {
   auto triangle_along = [&](long long key) {
     const auto it = std::lower_bound(chord_side.begin(), chord_side.end(), std::make_pair(key, -1));
     return it != chord_side.end() && it->first == key ? it->second : -1;

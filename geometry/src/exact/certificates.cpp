@@ -16,16 +16,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 exact::RegionShape shape_of(const exact::Relation& r, const Disk& a, const Disk& b) {
   switch (r.relation) {
-    case CircleRelation::Crossing:
-      return exact::RegionShape::Lens;
-    case CircleRelation::ExternalTangent:
-      return exact::RegionShape::Point;
-    case CircleRelation::Separate:
-      return r.gap_within ? exact::RegionShape::Point : exact::RegionShape::Empty;
+    case CircleRelation::Crossing: return exact::RegionShape::Lens;
+    case CircleRelation::ExternalTangent: return exact::RegionShape::Point;
+    case CircleRelation::Separate: return r.gap_within ? exact::RegionShape::Point : exact::RegionShape::Empty;
     case CircleRelation::InternalTangent:
     case CircleRelation::Nested:
-    case CircleRelation::Coincident:
-      break;
+    case CircleRelation::Coincident: break;
   }
   return a.radius <= b.radius ? exact::RegionShape::DiskA : exact::RegionShape::DiskB;
 }
@@ -34,30 +30,21 @@ exact::RegionShape shape_of(const exact::Relation& r, const Disk& a, const Disk&
 
 const char* to_string(CircleRelation relation) {
   switch (relation) {
-    case CircleRelation::Separate:
-      return "separate";
-    case CircleRelation::ExternalTangent:
-      return "external-tangent";
-    case CircleRelation::Crossing:
-      return "crossing";
-    case CircleRelation::InternalTangent:
-      return "internal-tangent";
-    case CircleRelation::Nested:
-      return "nested";
-    case CircleRelation::Coincident:
-      break;
+    case CircleRelation::Separate: return "separate";
+    case CircleRelation::ExternalTangent: return "external-tangent";
+    case CircleRelation::Crossing: return "crossing";
+    case CircleRelation::InternalTangent: return "internal-tangent";
+    case CircleRelation::Nested: return "nested";
+    case CircleRelation::Coincident: break;
   }
   return "coincident";
 }
 
 const char* to_string(HandoverPointKind kind) {
   switch (kind) {
-    case HandoverPointKind::NonTurning:
-      return "non-turning";
-    case HandoverPointKind::Turning:
-      return "turning";
-    case HandoverPointKind::Neither:
-      break;
+    case HandoverPointKind::NonTurning: return "non-turning";
+    case HandoverPointKind::Turning: return "turning";
+    case HandoverPointKind::Neither: break;
   }
   return "neither";
 }
@@ -115,9 +102,8 @@ KktCheck group_kkt(const Vec2& prev, const Vec2& next, const std::vector<GroupMe
   std::vector<exact::NormalSource> normals;
   const auto add = [&](const Vec2& point, const Vec2& centre) {
     if (point == centre) return;
-    const bool seen = std::any_of(normals.begin(), normals.end(), [&](const exact::NormalSource& n) {
-      return n.point == point && n.centre == centre;
-    });
+    const bool seen = std::any_of(normals.begin(), normals.end(),
+                                  [&](const exact::NormalSource& n) { return n.point == point && n.centre == centre; });
     if (!seen) normals.push_back({point, centre});
   };
   for (const GroupMember& m : members) {
@@ -225,8 +211,8 @@ GroupMember make_member(const Vec2& p, const Disk& a, const Disk& b, const Certi
 
 }  // namespace detail
 
-Proposition1Check certify_proposition1(const Vec2& prev, const Vec2& u, const Vec2& next, const Disk& a,
-                                       const Disk& b, const CertificateTolerance& tol) {
+Proposition1Check certify_proposition1(const Vec2& prev, const Vec2& u, const Vec2& next, const Disk& a, const Disk& b,
+                                       const CertificateTolerance& tol) {
   const double t = detail::lens_tolerance(a, b, tol);
   const std::vector<detail::GroupMember> members{detail::make_member(u, a, b, tol, nullptr)};
   Proposition1Check out = detail::group_proposition1(prev, next, members, {a, b}, t);

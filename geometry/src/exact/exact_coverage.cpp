@@ -143,8 +143,9 @@ double violation_bound(const Vec2& p, const Vec2& q, std::span<const Disk> disks
     const Interval y = py + Interval(t) * dy;
     double best = kInf;
     for (const Disk& d : disks) {
-      const Interval e = CGAL::sqrt(CGAL::square(x - Interval(d.center.x())) + CGAL::square(y - Interval(d.center.y()))) -
-                         Interval(d.radius);
+      const Interval e =
+          CGAL::sqrt(CGAL::square(x - Interval(d.center.x())) + CGAL::square(y - Interval(d.center.y()))) -
+          Interval(d.radius);
       best = std::min(best, e.sup());
     }
     return std::max(best, 0.0);
@@ -257,7 +258,8 @@ SegmentCoverage exact_segment_coverage(const Vec2& p, const Vec2& q, std::span<c
     for (const Pending& e : pending) {
       if (e.disc_sign < 0) continue;
       if (e.disc_sign == 0) {
-        chords.push_back({{Root::Chord, e.disk, 0, e.x.inf(), e.x.sup()}, {Root::Chord, e.disk, 0, e.x.inf(), e.x.sup()}});
+        chords.push_back(
+            {{Root::Chord, e.disk, 0, e.x.inf(), e.x.sup()}, {Root::Chord, e.disk, 0, e.x.inf(), e.x.sup()}});
         continue;
       }
       const Interval root = CGAL::sqrt(Interval(std::max(0.0, e.disc.inf()), std::max(0.0, e.disc.sup())));
@@ -273,7 +275,8 @@ SegmentCoverage exact_segment_coverage(const Vec2& p, const Vec2& q, std::span<c
     if (compare(c.lo, one, ctx) > 0 || compare(c.hi, zero, ctx) < 0) continue;
     clipped.push_back({compare(c.lo, zero, ctx) < 0 ? zero : c.lo, compare(c.hi, one, ctx) > 0 ? one : c.hi});
   }
-  std::sort(clipped.begin(), clipped.end(), [&](const Chord& u, const Chord& v) { return compare(u.lo, v.lo, ctx) < 0; });
+  std::sort(clipped.begin(), clipped.end(),
+            [&](const Chord& u, const Chord& v) { return compare(u.lo, v.lo, ctx) < 0; });
 
   // Sweep: gaps between the covered prefix and the next chord.
   struct Gap {
@@ -313,8 +316,10 @@ SegmentCoverage exact_segment_coverage(const Vec2& p, const Vec2& q, std::span<c
     for (std::size_t i = 0; i < gaps.size(); ++i) {
       const Gap& g = gaps[i];
       // A parameter enclosure of the piece, for the bound.
-      const double t_lo = g.lo.kind == Root::Zero ? 0.0 : std::max(0.0, (Interval(g.lo.inf, g.lo.sup) / a_interval).inf());
-      const double t_hi = g.hi.kind == Root::One ? 1.0 : std::min(1.0, (Interval(g.hi.inf, g.hi.sup) / a_interval).sup());
+      const double t_lo =
+          g.lo.kind == Root::Zero ? 0.0 : std::max(0.0, (Interval(g.lo.inf, g.lo.sup) / a_interval).inf());
+      const double t_hi =
+          g.hi.kind == Root::One ? 1.0 : std::min(1.0, (Interval(g.hi.inf, g.hi.sup) / a_interval).sup());
       pieces[i].max_violation_m = violation_bound(p, q, disks, t_lo, std::max(t_lo, t_hi));
       out.max_violation_m = std::max(out.max_violation_m, pieces[i].max_violation_m);
     }

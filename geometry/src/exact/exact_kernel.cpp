@@ -172,9 +172,7 @@ NT discriminant_of(const Disk& a, const Disk& b) {
   const NT m = d2 + ra2 - NT(b.radius) * NT(b.radius);
   return NT(4) * ra2 * d2 - m * m;
 }
-inline Interval discriminant(const Disk& a, const Disk& b, const Interval&) {
-  return discriminant_of<Interval>(a, b);
-}
+inline Interval discriminant(const Disk& a, const Disk& b, const Interval&) { return discriminant_of<Interval>(a, b); }
 // For CORE the discriminant enters as an exact rational leaf: built from differences, its
 // floating-point filter value could be slightly negative near tangency, and CORE then reports
 // a "possible negative sqrt" in a diagnostics file in the working directory.
@@ -223,7 +221,11 @@ Ratio<NT> segment_distance2(const P<NT>& u, const P<NT>& p, const P<NT>& q) {
             });
       });
   const NT den = when(
-      along <= NT(0), [&] { return one; }, [&] { return when(along >= f2, [&] { return one; }, [&] { return f2; }); });
+      along <= NT(0), [&] { return one; },
+      [&] {
+        return when(
+            along >= f2, [&] { return one; }, [&] { return f2; });
+      });
   return {num, den};
 }
 
@@ -257,8 +259,7 @@ NT distance_to_wedge(const P<NT>& v, const P<NT>& g1, const P<NT>& g2) {
     return when(
         both(left_of_g1 <= zero, right_of_g2 <= zero), [&] { return zero; }, outside);
   };
-  return when(
-      c == zero, parallel, [&] { return when(c > zero, counter_clockwise, clockwise); });
+  return when(c == zero, parallel, [&] { return when(c > zero, counter_clockwise, clockwise); });
 }
 
 template <class NT>
@@ -269,8 +270,7 @@ NT region_distance_of(const P<NT>& u, const Disk& a, const Disk& b, RegionShape 
   const NT rb(b.radius);
   const NT zero(0);
   switch (shape) {
-    case RegionShape::Point:
-      return norm(u - gap_midpoint<NT>(a, b));
+    case RegionShape::Point: return norm(u - gap_midpoint<NT>(a, b));
     case RegionShape::DiskA:
     case RegionShape::DiskB: {
       const P<NT> w = u - (shape == RegionShape::DiskA ? ca : cb);
@@ -292,24 +292,20 @@ NT region_distance_of(const P<NT>& u, const Disk& a, const Disk& b, RegionShape 
         return smaller(norm(u - left), norm(u - right));
       };
       const auto via_b = [&] {
-        return when(
-            in_b, corners,
-            [&] {
-              const NT lb = norm(wb);
-              const P<NT> proj = cb + (rb / lb) * wb;
-              return when(
-                  norm2(proj - ca) <= ra * ra, [&] { return lb - rb; }, corners);
-            });
+        return when(in_b, corners, [&] {
+          const NT lb = norm(wb);
+          const P<NT> proj = cb + (rb / lb) * wb;
+          return when(
+              norm2(proj - ca) <= ra * ra, [&] { return lb - rb; }, corners);
+        });
       };
       const auto outside = [&] {
-        return when(
-            in_a, via_b,
-            [&] {
-              const NT la = norm(wa);
-              const P<NT> proj = ca + (ra / la) * wa;
-              return when(
-                  norm2(proj - cb) <= rb * rb, [&] { return la - ra; }, via_b);
-            });
+        return when(in_a, via_b, [&] {
+          const NT la = norm(wa);
+          const P<NT> proj = ca + (ra / la) * wa;
+          return when(
+              norm2(proj - cb) <= rb * rb, [&] { return la - ra; }, via_b);
+        });
       };
       return when(
           both(in_a, in_b), [&] { return zero; }, outside);
@@ -395,12 +391,8 @@ Corner nearest_corner(const Vec2& p, const Disk& a, const Disk& b, double tol) {
             norm2(u - left) <= norm2(u - right), [&] { return left; }, [&] { return right; });
         break;
       }
-      case CircleRelation::ExternalTangent:
-        best = gap_midpoint<NT>(a, b);
-        break;
-      case CircleRelation::InternalTangent:
-        best = internal_touch<NT>(a, b);
-        break;
+      case CircleRelation::ExternalTangent: best = gap_midpoint<NT>(a, b); break;
+      case CircleRelation::InternalTangent: best = internal_touch<NT>(a, b); break;
       case CircleRelation::Separate: {
         const NT d = norm(point<NT>(b.center) - point<NT>(a.center));
         if (!verdict(d - (NT(a.radius) + NT(b.radius)) <= NT(tol))) return Corner{false, {0.0, 0.0}, {kInf, false}};
@@ -408,8 +400,7 @@ Corner nearest_corner(const Vec2& p, const Disk& a, const Disk& b, double tol) {
         break;
       }
       case CircleRelation::Nested:
-      case CircleRelation::Coincident:
-        return Corner{false, {0.0, 0.0}, {kInf, false}};
+      case CircleRelation::Coincident: return Corner{false, {0.0, 0.0}, {kInf, false}};
     }
     const NT dist = norm(u - best);
     return Corner{true, approx(best), {approx(dist), verdict(dist <= NT(tol))}};

@@ -28,11 +28,11 @@ Relation circle_relation(const Disk& a, const Disk& b, double tol);
 
 /// The shape of a handover region, from the exact relation of its two disks.
 enum class RegionShape {
-  Lens,      ///< crossing circles
-  Point,     ///< tangent, or disjoint within tolerance: the midpoint of the gap on the centre line
-  DiskA,     ///< a inside b (internal tangency, nesting, or the same disk)
-  DiskB,     ///< b strictly inside a, or internally tangent with the smaller b
-  Empty,     ///< disjoint by more than the tolerance
+  Lens,   ///< crossing circles
+  Point,  ///< tangent, or disjoint within tolerance: the midpoint of the gap on the centre line
+  DiskA,  ///< a inside b (internal tangency, nesting, or the same disk)
+  DiskB,  ///< b strictly inside a, or internally tangent with the smaller b
+  Empty,  ///< disjoint by more than the tolerance
 };
 
 struct Excess {

@@ -11,17 +11,16 @@ namespace cellfly::geometry::detail {
 
 struct GroupMember {
   Vec2 point;
-  Disk a;               ///< the lens of this handover point is a ∩ b
+  Disk a;  ///< the lens of this handover point is a ∩ b
   Disk b;
-  bool feasible;        ///< within tolerance of its handover region
-  bool one_point;       ///< its region is a single point (tangent or near-tangent disks)
-  bool active_a;        ///< circle a passes within a's tolerance of the point
+  bool feasible;   ///< within tolerance of its handover region
+  bool one_point;  ///< its region is a single point (tangent or near-tangent disks)
+  bool active_a;   ///< circle a passes within a's tolerance of the point
   bool active_b;
 };
 
 /// The member record of handover point p in lens a ∩ b, and its lens check when `check` is set.
-GroupMember make_member(const Vec2& p, const Disk& a, const Disk& b, const CertificateTolerance& tol,
-                        LensCheck* check);
+GroupMember make_member(const Vec2& p, const Disk& a, const Disk& b, const CertificateTolerance& tol, LensCheck* check);
 
 /// Proposition 1 for the run: every member collinear with prev and next, or every member at
 /// an exact circle-circle intersection point of two of `disks` (the run's D_i..D_{j+1}).

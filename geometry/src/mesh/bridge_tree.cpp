@@ -123,8 +123,10 @@ void mark_paths(const BridgeTree& tree, std::span<const int> from, std::span<con
         mark[static_cast<std::size_t>(x)] = stamp;
         x = tree.parent[static_cast<std::size_t>(x)];
       };
-      while (a >= 0 && b >= 0 && tree.depth[static_cast<std::size_t>(a)] > tree.depth[static_cast<std::size_t>(b)]) up(a);
-      while (a >= 0 && b >= 0 && tree.depth[static_cast<std::size_t>(b)] > tree.depth[static_cast<std::size_t>(a)]) up(b);
+      while (a >= 0 && b >= 0 && tree.depth[static_cast<std::size_t>(a)] > tree.depth[static_cast<std::size_t>(b)])
+        up(a);
+      while (a >= 0 && b >= 0 && tree.depth[static_cast<std::size_t>(b)] > tree.depth[static_cast<std::size_t>(a)])
+        up(b);
       while (a >= 0 && b >= 0 && a != b) {
         up(a);
         up(b);

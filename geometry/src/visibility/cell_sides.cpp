@@ -43,8 +43,9 @@ std::vector<int> cells_in_z_order(const CoverageDecomposition& dec) {
   std::vector<std::pair<std::uint32_t, int>> keyed(cells);
   for (std::size_t c = 0; c < cells; ++c) {
     const Vec2& g = dec.disks[c].center;
-    keyed[c] = {morton(static_cast<std::uint32_t>((g.x() - x0) * scale), static_cast<std::uint32_t>((g.y() - y0) * scale)),
-                static_cast<int>(c)};
+    keyed[c] = {
+        morton(static_cast<std::uint32_t>((g.x() - x0) * scale), static_cast<std::uint32_t>((g.y() - y0) * scale)),
+        static_cast<int>(c)};
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<int> order(cells);

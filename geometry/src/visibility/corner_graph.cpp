@@ -75,15 +75,16 @@ void rows_of(const CornerGraph& g, const std::vector<std::pair<int, int>>& pairs
       continue;
     }
     const double direction = std::atan2(d.y(), d.x());
-    edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] =
-        {b, angle_from(direction, g.free_angle[static_cast<std::size_t>(a)]), len};
-    edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] =
-        {a, angle_from(direction + std::numbers::pi, g.free_angle[static_cast<std::size_t>(b)]), len};
+    edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = {
+        b, angle_from(direction, g.free_angle[static_cast<std::size_t>(a)]), len};
+    edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = {
+        a, angle_from(direction + std::numbers::pi, g.free_angle[static_cast<std::size_t>(b)]), len};
   }
   if (!both_ways) return;
   for (std::size_t v = 0; v < n; ++v) {
-    std::sort(edges.begin() + offsets[v], edges.begin() + offsets[v + 1],
-              [](const CornerEdge& x, const CornerEdge& y) { return x.angle < y.angle || (x.angle == y.angle && x.to < y.to); });
+    std::sort(edges.begin() + offsets[v], edges.begin() + offsets[v + 1], [](const CornerEdge& x, const CornerEdge& y) {
+      return x.angle < y.angle || (x.angle == y.angle && x.to < y.to);
+    });
   }
 }
 
@@ -131,7 +132,7 @@ void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const in
     const double na = da.norm();
     const double nb = db.norm();
     if (std::abs(c) <= tol * std::max(na, nb)) continue;  // seen edge-on: a ray
-    const Vec2 dr = c > 0.0 ? da : db;  // the cone's right and left rays
+    const Vec2 dr = c > 0.0 ? da : db;                    // the cone's right and left rays
     const Vec2 dl = c > 0.0 ? db : da;
     const double eps_r = tol * (c > 0.0 ? na : nb);
     const double eps_l = tol * (c > 0.0 ? nb : na);
@@ -147,7 +148,7 @@ void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const in
       if (r0 < -eps_r && r1 < -eps_r) continue;  // wholly right of the cone: nothing seen, no cone
       const double l0 = cross(dl, e0);
       const double l1 = cross(dl, e1);
-      if (l0 > eps_l && l1 > eps_l) continue;    // wholly left of it
+      if (l0 > eps_l && l1 > eps_l) continue;  // wholly left of it
       // Corners on the cone's edges (within tolerance) are seen: the ray grazes them.
       if (r0 >= -eps_r && l0 <= eps_l) mark(q.corner0);
       if (r1 >= -eps_r && l1 <= eps_l) mark(q.corner1);
@@ -156,12 +157,14 @@ void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const in
       double hi = 1.0;
       keep_non_negative(lo, hi, r0, r1);
       keep_non_negative(lo, hi, -l0, -l1);
-      if (lo < hi && (hi - lo) * q.length > tol) stack.push_back({q.point(lo), q.point(hi), q.twin, q.next_begin, q.next_sides});
+      if (lo < hi && (hi - lo) * q.length > tol)
+        stack.push_back({q.point(lo), q.point(hi), q.twin, q.next_begin, q.next_sides});
     }
   }
 }
 
-void cells_at_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol, std::vector<int>& cells) {
+void cells_at_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,
+                     std::vector<int>& cells) {
   const Portal& own = dec.portals[static_cast<std::size_t>(graph.portal_of[static_cast<std::size_t>(c)])];
   cells.assign({own.cell_a, own.cell_b});
   // add_cells_through, over the cells' sides: the same portals in the same order, laid out
@@ -190,7 +193,8 @@ void visible_from_corner(const CoverageDecomposition& dec, const CornerGraph& gr
   out.erase(std::remove(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), c), out.end());
 }
 
-std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, double tol, const CornerGraphOptions& options) {
+std::optional<CornerGraph> build_corner_graph(const CoverageDecomposition& dec, double tol,
+                                              const CornerGraphOptions& options) {
   CornerGraph g;
   // Corners numbered cell by cell in Z-order, so that the sweeps of consecutive corners, and
   // the corners they mark, are near in memory.

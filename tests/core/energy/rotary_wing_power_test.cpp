@@ -12,7 +12,8 @@ namespace {
 double literal_power(const EnergyParams& p, double v) {
   const double v0 = p.mean_induced_velocity;
   return p.blade_profile_power * (1.0 + 3.0 * v * v / (p.tip_speed * p.tip_speed)) +
-         p.induced_power * std::sqrt(std::sqrt(1.0 + std::pow(v, 4) / (4.0 * std::pow(v0, 4))) - v * v / (2.0 * v0 * v0)) +
+         p.induced_power *
+             std::sqrt(std::sqrt(1.0 + std::pow(v, 4) / (4.0 * std::pow(v0, 4))) - v * v / (2.0 * v0 * v0)) +
          0.5 * p.fuselage_drag_ratio * p.air_density * p.rotor_solidity * p.rotor_disc_area * v * v * v;
 }
 
@@ -34,7 +35,8 @@ TEST(RotaryWingPower, ByHandAtTwiceTheInducedVelocity) {
 
 TEST(RotaryWingPower, MatchesTheLiteralFormula) {
   const EnergyParams p;
-  for (double v = 0.0; v <= 70.0; v += 0.7) EXPECT_NEAR(propulsion_power(p, v), literal_power(p, v), 1e-9 * literal_power(p, v));
+  for (double v = 0.0; v <= 70.0; v += 0.7)
+    EXPECT_NEAR(propulsion_power(p, v), literal_power(p, v), 1e-9 * literal_power(p, v));
 }
 
 TEST(RotaryWingPower, DerivativeMatchesCentralDifferences) {

@@ -22,9 +22,8 @@ TEST(FindRoot, EndPointZeroAndNoSignChange) {
 }
 
 TEST(MinimiseSmooth, InteriorQuadratic) {
-  const ScalarMinimum m =
-      minimise_smooth([](double x) { return (x - 2.0) * (x - 2.0) + 1.0; }, [](double x) { return 2.0 * (x - 2.0); },
-                      0.0, 5.0);
+  const ScalarMinimum m = minimise_smooth([](double x) { return (x - 2.0) * (x - 2.0) + 1.0; },
+                                          [](double x) { return 2.0 * (x - 2.0); }, 0.0, 5.0);
   EXPECT_NEAR(m.x, 2.0, 1e-9);
   EXPECT_NEAR(m.value, 1.0, 1e-15);
 }

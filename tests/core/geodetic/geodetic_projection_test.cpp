@@ -21,7 +21,8 @@ Vec2 destination(Vec2 from, double azimuth_deg, double metres) {
   return {lon, lat};
 }
 
-const std::vector<Vec2> kCentres{{0.0, 0.0}, {13.4, 52.5}, {-70.6, -33.4}, {151.2, -60.0}, {-21.9, 75.0}, {179.9, 10.0}};
+const std::vector<Vec2> kCentres{{0.0, 0.0},     {13.4, 52.5},  {-70.6, -33.4},
+                                 {151.2, -60.0}, {-21.9, 75.0}, {179.9, 10.0}};
 
 TEST(GeodeticProjection, CentreMapsToTheOrigin) {
   for (const Vec2& c : kCentres) {

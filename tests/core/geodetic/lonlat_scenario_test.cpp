@@ -71,7 +71,7 @@ struct Mission {
 TEST(LonLatScenario, TwoHundredKilometreMissionsHaveTheGeodesicLength) {
   // Straight corridors: the optimum follows the geodesic from start to goal, so its length
   // (planar metres in the projection) must be the geodesic distance to 1e-4.
-  const std::vector<Mission> missions{{{-1.0, 0.0}, 90.0},   {{5.0, 44.0}, 30.0},  {{-60.0, -45.0}, 0.0},
+  const std::vector<Mission> missions{{{-1.0, 0.0}, 90.0},   {{5.0, 44.0}, 30.0},    {{-60.0, -45.0}, 0.0},
                                       {{20.0, 69.0}, 120.0}, {{179.0, -17.0}, 80.0}, {{-150.0, 61.0}, 200.0}};
   for (const Mission& m : missions) {
     Vec2 goal;
@@ -140,11 +140,13 @@ TEST(LonLatScenario, BadCoordinatesGiveOneLine) {
             "t.json: stations[1]: longitude 181 is out of range [-180, 180]");
   EXPECT_EQ(message_of(R"({"coordinates": "lonlat", "stations": [[0, 90]])" + tail),
             "t.json: stations[0]: latitude 90 is out of range (-90, 90)");
-  EXPECT_EQ(message_of(R"({"coordinates": "lonlat", "stations": [[0, 0]], "radius": 500, "start": [0, -91], "goal": [0, 0]})"),
+  EXPECT_EQ(message_of(
+                R"({"coordinates": "lonlat", "stations": [[0, 0]], "radius": 500, "start": [0, -91], "goal": [0, 0]})"),
             "t.json: start: latitude -91 is out of range (-90, 90)");
-  EXPECT_EQ(message_of(R"({"coordinates": "lonlat", "stations": [[0, 0]], "radius": 500, "start": [0, 0], "goal": [0, 0],
+  EXPECT_EQ(
+      message_of(R"({"coordinates": "lonlat", "stations": [[0, 0]], "radius": 500, "start": [0, 0], "goal": [0, 0],
                           "queries": [{"start": [0, 0], "goal": [-180.01, 0]}]})"),
-            "t.json: queries[0].goal: longitude -180.01 is out of range [-180, 180]");
+      "t.json: queries[0].goal: longitude -180.01 is out of range [-180, 180]");
   // 20 degrees of longitude apart on the equator: about 1113 km from the centre each way.
   const std::string wide = message_of(R"({"coordinates": "lonlat", "stations": [[-10, 0], [10, 0]])" + tail);
   EXPECT_EQ(wide.substr(0, 40), "t.json: stations[0] = [-10, 0] is 1113.1");

@@ -41,8 +41,8 @@ inline bool segment_in_union(const geometry::Vec2& p, const geometry::Vec2& q,
   return reached >= 1.0 - gap;
 }
 
-inline BruteForcePath brute_force_shortest_path(const std::vector<geometry::Disk>& disks,
-                                                const geometry::Vec2& start, const geometry::Vec2& goal) {
+inline BruteForcePath brute_force_shortest_path(const std::vector<geometry::Disk>& disks, const geometry::Vec2& start,
+                                                const geometry::Vec2& goal) {
   using geometry::Vec2;
   BruteForcePath out;
   for (const geometry::Disk& d : disks) {

@@ -20,7 +20,8 @@ using cellfly::testing::exact_path_violation;
 
 Scenario scenario(const std::vector<Vec2>& centres, const std::vector<double>& radii, Vec2 start, Vec2 goal) {
   Scenario sc;
-  for (std::size_t i = 0; i < centres.size(); ++i) sc.stations.push_back({"g" + std::to_string(i), centres[i], radii[i]});
+  for (std::size_t i = 0; i < centres.size(); ++i)
+    sc.stations.push_back({"g" + std::to_string(i), centres[i], radii[i]});
   sc.start = start;
   sc.goal = goal;
   return sc;

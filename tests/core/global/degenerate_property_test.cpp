@@ -34,13 +34,14 @@ std::string describe(const Scenario& sc) {
   }
   os << "],\"radii\":[";
   for (std::size_t i = 0; i < sc.stations.size(); ++i) os << (i ? "," : "") << sc.stations[i].radius;
-  os << "],\"start\":[" << sc.start.x() << "," << sc.start.y() << "],\"goal\":[" << sc.goal.x() << ","
-     << sc.goal.y() << "]}";
+  os << "],\"start\":[" << sc.start.x() << "," << sc.start.y() << "],\"goal\":[" << sc.goal.x() << "," << sc.goal.y()
+     << "]}";
   return os.str();
 }
 
 // "" when the answers agree, else what differs.
-std::string disagreement(const Scenario& sc, const PlanResult& reference, const PlanResult& r, const std::string& name) {
+std::string disagreement(const Scenario& sc, const PlanResult& reference, const PlanResult& r,
+                         const std::string& name) {
   std::ostringstream why;
   why.precision(17);
   if (r.stats.fallbacks != 0) why << name << " fell back; ";
@@ -57,7 +58,8 @@ std::string disagreement(const Scenario& sc, const PlanResult& reference, const 
   if (!bad.empty()) why << name << ": " << bad << "; ";
   // Start and goal are exactly covered in these families, and every other point is the
   // method's: the path must lie in the union exactly.
-  if (const double v = exact_path_violation(sc, r); v > 0.0) why << name << " leaves the coverage by up to " << v << " m; ";
+  if (const double v = exact_path_violation(sc, r); v > 0.0)
+    why << name << " leaves the coverage by up to " << v << " m; ";
   return why.str();
 }
 
@@ -82,7 +84,8 @@ TEST(DegenerateGeometry, AllExactMethodsAgreeOnExactlyRepresentableFamilies) {
       options.landmarks_from_corners = 0;
       const GlobalNetwork net(sc, options);
       const PlanResult r = net.query(sc.start, sc.goal);
-      why += disagreement(sc, vis, r, search == GlobalOptions::Search::Intervals ? "global/intervals" : "global/corners");
+      why +=
+          disagreement(sc, vis, r, search == GlobalOptions::Search::Intervals ? "global/intervals" : "global/corners");
     }
     const PlanResult paper = paper::PaperPlanner().plan(sc);
     why += disagreement(sc, vis, paper, "paper");

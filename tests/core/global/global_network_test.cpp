@@ -59,8 +59,7 @@ TEST(GlobalNetwork, TurnsAtLensCorner) {
 // L-shaped chain (0,0), (1.6,0), (1.6,1.6): corners (0.8, 0.6) and (1.0, 0.8) (KKT checked by
 // hand in alternating_iteration_test); length 2 sqrt(1.7^2 + 0.6^2) + sqrt(0.2^2 + 0.2^2).
 TEST(GlobalNetwork, CorridorOfLensCorners) {
-  const PlanResult r =
-      solve({{{0.0, 0.0}, 1.0}, {{1.6, 0.0}, 1.0}, {{1.6, 1.6}, 1.0}}, {-0.9, 0.0}, {1.6, 2.5});
+  const PlanResult r = solve({{{0.0, 0.0}, 1.0}, {{1.6, 0.0}, 1.0}, {{1.6, 1.6}, 1.0}}, {-0.9, 0.0}, {1.6, 2.5});
   ASSERT_TRUE(r.feasible());
   EXPECT_NEAR(r.length, 2.0 * std::sqrt(3.25) + std::sqrt(0.08), 1e-12);
   EXPECT_EQ(r.sequence, (std::vector<int>{0, 1, 2}));

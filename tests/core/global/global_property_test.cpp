@@ -57,7 +57,8 @@ void check_equal_with(const std::vector<Disk>& disks, const Vec2& s, const Vec2&
   RC_CLASSIFY(r.feasible() && stats.straight, "straight");
   RC_CLASSIFY(r.feasible() && !stats.straight, "searched");
   Scenario sc;
-  for (std::size_t i = 0; i < disks.size(); ++i) sc.stations.push_back({"g" + std::to_string(i), disks[i].center, disks[i].radius});
+  for (std::size_t i = 0; i < disks.size(); ++i)
+    sc.stations.push_back({"g" + std::to_string(i), disks[i].center, disks[i].radius});
   sc.start = s;
   sc.goal = t;
   const PlanResult vis = visibility::VisibilityPlanner().plan(sc);
@@ -65,7 +66,8 @@ void check_equal_with(const std::vector<Disk>& disks, const Vec2& s, const Vec2&
   if (vis.feasible()) {
     RC_LOG() << "global " << r.length << " visibility " << vis.length << "\n";
     RC_ASSERT(std::abs(r.length - vis.length) <= 1e-9 * std::max(1.0, vis.length));
-    RC_LOG() << "sequences: " << ::testing::PrintToString(r.sequence) << " vs " << ::testing::PrintToString(vis.sequence) << "\n";
+    RC_LOG() << "sequences: " << ::testing::PrintToString(r.sequence) << " vs "
+             << ::testing::PrintToString(vis.sequence) << "\n";
     if (same_sequence) RC_ASSERT(r.sequence == vis.sequence);
   }
   const BruteForcePath bf = brute_force_shortest_path(disks, s, t);
@@ -110,8 +112,8 @@ TEST(GlobalProperty, UnequalRadiiMatchVisibility) {
         const int n = *uniform_in(1, 25);
         std::vector<Disk> disks;
         for (int i = 0; i < n; ++i) {
-          disks.push_back({{*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0},
-                           *uniform_in(150, 1500) / 1000.0});
+          disks.push_back(
+              {{*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0}, *uniform_in(150, 1500) / 1000.0});
         }
         const Vec2 s(*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0);
         const Vec2 t(*uniform_in(0, 5000) / 1000.0, *uniform_in(0, 5000) / 1000.0);

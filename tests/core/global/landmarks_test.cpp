@@ -27,7 +27,8 @@ TEST(LandmarksProperty, DistancesAreShortestPathsAndBoundsHold) {
         const int n = *uniform_in(3, 21);
         const int side = *uniform_in(1500, 4001);
         for (int i = 0; i < n; ++i) {
-          disks.push_back({{static_cast<double>(*uniform_in(0, side)), static_cast<double>(*uniform_in(0, side))}, 500.0});
+          disks.push_back(
+              {{static_cast<double>(*uniform_in(0, side)), static_cast<double>(*uniform_in(0, side))}, 500.0});
         }
         const double tol = 2.0 * geometry::slack(500.0);
         const geometry::CoverageDecomposition dec = geometry::decompose_coverage(disks);

@@ -35,7 +35,7 @@ TEST(RadixHeap, PopsInOrderUnderMonotoneUse) {
           b += static_cast<std::uint64_t>(pushes(rng));
           std::memcpy(&key, &b, sizeof key);
         }
-        if (k == 1) key = last;                                 // equal to the last popped
+        if (k == 1) key = last;                                // equal to the last popped
         if (k == 2 && last > 0.0) key = last * (1.0 - 1e-15);  // a rounding below it
         heap.push(key, next_item);
         reference.emplace(std::max(key, last), next_item);

@@ -17,10 +17,10 @@ using std::literals::string_view_literals::operator""sv;
 TEST(EditDistance, CountsInsertionsDeletionsSubstitutionsAndSwaps) {
   EXPECT_EQ(edit_distance("", ""), 0u);
   EXPECT_EQ(edit_distance("radius", "radius"), 0u);
-  EXPECT_EQ(edit_distance("raduis", "radius"), 1u);  // one adjacent swap "iu" -> "ui"
-  EXPECT_EQ(edit_distance("radis", "radius"), 1u);   // one insertion
-  EXPECT_EQ(edit_distance("Radius", "radius"), 0u);  // case does not count
-  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u); // k->s, e->i, +g
+  EXPECT_EQ(edit_distance("raduis", "radius"), 1u);   // one adjacent swap "iu" -> "ui"
+  EXPECT_EQ(edit_distance("radis", "radius"), 1u);    // one insertion
+  EXPECT_EQ(edit_distance("Radius", "radius"), 0u);   // case does not count
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);  // k->s, e->i, +g
   EXPECT_EQ(edit_distance("snr_min", "snr_min_db"), 3u);
   EXPECT_EQ(edit_distance("abc", ""), 3u);
 }
@@ -32,7 +32,7 @@ TEST(DidYouMean, SuggestsNearMissesAndPrefixesOnly) {
   EXPECT_EQ(did_you_mean("snr_min", names), "snr_min_db");  // distance 3 > 10/4 + ..., but a prefix
   EXPECT_EQ(did_you_mean("spede", names), "speed");         // one swap
   EXPECT_FALSE(did_you_mean("colour", names).has_value());
-  EXPECT_FALSE(did_you_mean("r", names).has_value());       // too short for a prefix, 4 edits from radii
+  EXPECT_FALSE(did_you_mean("r", names).has_value());  // too short for a prefix, 4 edits from radii
 }
 
 TEST(UnknownKeys, NamesKeyPathAndSuggestion) {
@@ -43,7 +43,8 @@ TEST(UnknownKeys, NamesKeyPathAndSuggestion) {
   ASSERT_EQ(got.size(), 2u);  // nlohmann orders object keys: colour, speed, vmax
   EXPECT_EQ(got[0], "unknown key \"colour\" at uav.colour");
   EXPECT_EQ(got[1], "unknown key \"vmax\" at uav.vmax (did you mean \"max_speed\"?)");
-  EXPECT_EQ(unknown_keys({{"spede", 1}}, "", {names})[0], "unknown key \"spede\" at the top level (did you mean \"speed\"?)");
+  EXPECT_EQ(unknown_keys({{"spede", 1}}, "", {names})[0],
+            "unknown key \"spede\" at the top level (did you mean \"speed\"?)");
   EXPECT_TRUE(unknown_keys({{"speed", 1}}, "uav", {names}).empty());
 }
 
@@ -105,7 +106,8 @@ TEST(ScenarioUnknownKeys, TheWrittenFormatHasNone) {
 
 TEST(ScenarioUnknownKeys, LinkKeysAreChecked) {
   InputWarnings w;
-  (void)parse_scenario(R"({"stations": [[0, 0]], "link": {"snr_min": 20}, "start": [0, 0], "goal": [0, 0]})", "l.json", w);
+  (void)parse_scenario(R"({"stations": [[0, 0]], "link": {"snr_min": 20}, "start": [0, 0], "goal": [0, 0]})", "l.json",
+                       w);
   ASSERT_EQ(w.messages().size(), 1u);
   EXPECT_EQ(w.messages()[0], "l.json: unknown key \"snr_min\" at link.snr_min (did you mean \"snr_min_db\"?)");
 }

@@ -97,7 +97,8 @@ TEST(PlanGeoJson, DisksAreClosedCounterClockwise64Gons) {
 }
 
 TEST(PlanGeoJson, LonLatScenarioGivesLonLatPositions) {
-  const Scenario sc = parse_scenario(R"({"coordinates": "lonlat", "radius": 700, "stations": [[8.5, 47.3], [8.51, 47.3]],
+  const Scenario sc =
+      parse_scenario(R"({"coordinates": "lonlat", "radius": 700, "stations": [[8.5, 47.3], [8.51, 47.3]],
                                          "start": [8.5, 47.3], "goal": [8.51, 47.3], "name": "zurich"})");
   const PlanResult r = make_planner("visibility", {})->plan(sc);
   ASSERT_TRUE(r.feasible());

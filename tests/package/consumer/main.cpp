@@ -26,8 +26,8 @@ int main(int argc, char** argv) {
     std::ifstream in(argv[2]);
     const nlohmann::json cli = nlohmann::json::parse(in);
     std::cout << std::setprecision(17) << "method: " << planner->name() << "   feasible: " << result.feasible()
-              << "   length: " << result.length << " m   cellfly plan: " << cli.at("method").get<std::string>()
-              << ", " << cli.at("length") << " m\n";
+              << "   length: " << result.length << " m   cellfly plan: " << cli.at("method").get<std::string>() << ", "
+              << cli.at("length") << " m\n";
     if (!result.feasible() || !cli.at("feasible").get<bool>()) return 1;
     if (cli.at("method").get<std::string>() != result.method) return 1;
     const double expected = cli.at("length").get<double>();

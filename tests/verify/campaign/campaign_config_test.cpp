@@ -58,7 +58,8 @@ TEST(CampaignConfigJson, RoundTrips) {
 // core::method_descriptions()), each checked against its kind and range.
 TEST(CampaignConfigJson, MethodOptionsFollowTheMethodTable) {
   const CampaignConfig c = campaign_config_from_json(
-      {{"method_options", {{"tolerance", 1e-9}, {"quantisation", 3}, {"max_expansions", 50}, {"optimum_floor", false}}}},
+      {{"method_options",
+        {{"tolerance", 1e-9}, {"quantisation", 3}, {"max_expansions", 50}, {"optimum_floor", false}}}},
       "t");
   EXPECT_EQ(c.method_options.real("tolerance"), 1e-9);
   EXPECT_EQ(c.method_options.count("quantisation"), 3);
@@ -66,7 +67,8 @@ TEST(CampaignConfigJson, MethodOptionsFollowTheMethodTable) {
   EXPECT_FALSE(c.method_options.enabled("optimum_floor"));
   EXPECT_TRUE(c.method_options.enabled("branch_and_bound"));  // not given: the default
   // A whole number is a valid real.
-  EXPECT_EQ(campaign_config_from_json({{"method_options", {{"tolerance", 1}}}}, "t").method_options.real("tolerance"), 1.0);
+  EXPECT_EQ(campaign_config_from_json({{"method_options", {{"tolerance", 1}}}}, "t").method_options.real("tolerance"),
+            1.0);
   const auto message = [](const nlohmann::json& options) {
     try {
       (void)campaign_config_from_json({{"method_options", options}}, "c.json");
@@ -75,13 +77,15 @@ TEST(CampaignConfigJson, MethodOptionsFollowTheMethodTable) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message({{"quantisaton", 3}}).rfind("c.json: method_options: unknown method parameter \"quantisaton\" "
-                                                "(did you mean \"quantisation\"?)",
-                                                0),
+  EXPECT_EQ(message({{"quantisaton", 3}})
+                .rfind("c.json: method_options: unknown method parameter \"quantisaton\" "
+                       "(did you mean \"quantisation\"?)",
+                       0),
             0u)
       << message({{"quantisaton", 3}});
-  EXPECT_EQ(message({{"quantisation", 0}}), "c.json: method_options: quantisation must be a whole number >= 1 and <= "
-                                            "2147483647, got 0");
+  EXPECT_EQ(message({{"quantisation", 0}}),
+            "c.json: method_options: quantisation must be a whole number >= 1 and <= "
+            "2147483647, got 0");
   EXPECT_EQ(message({{"quantisation", 2.5}}),
             "c.json: method_options: quantisation must be a whole number >= 1 and <= 2147483647, got 2.5");
   EXPECT_EQ(message({{"tolerance", -1.0}}), "c.json: method_options: tolerance must be a number > 0, got -1");

@@ -32,8 +32,9 @@ TEST(CampaignRow, CsvLineRoundTripsExactly) {
   r.certified_gap = 2.5e-13;
   r.time_s = 0.1 + 0.2;
   const std::string line = to_csv_line(r);
-  EXPECT_EQ(line, "17,18446744073709551615,10,uniform,paper,planned,1,1673.7152558454486,0.3333333333333333,2.5e-13,3,2,"
-                  "0.30000000000000004");
+  EXPECT_EQ(line,
+            "17,18446744073709551615,10,uniform,paper,planned,1,1673.7152558454486,0.3333333333333333,2.5e-13,3,2,"
+            "0.30000000000000004");
   const CampaignRow back = parse_csv_line(line);
   EXPECT_TRUE(back.same_result(r));
   EXPECT_EQ(back.gap, r.gap);
@@ -64,7 +65,8 @@ TEST(CampaignCsv, ReadsCommentsRowsAndDropsAnUnfinishedLastLine) {
   const auto path = std::filesystem::temp_directory_path() / ("cellfly_rows_" + std::to_string(::getpid()) + ".csv");
   {
     std::ofstream out(path);
-    out << "# cellfly campaign results\n# seed: 3\n" << campaign_csv_columns() << '\n'
+    out << "# cellfly campaign results\n# seed: 3\n"
+        << campaign_csv_columns() << '\n'
         << to_csv_line(row(0, "paper", 10.0)) << '\n'
         << to_csv_line(row(1, "paper", std::nullopt)) << '\n'
         << "2,1002,10,unif";
@@ -95,8 +97,8 @@ TEST(CampaignRows, SortedByInstanceThenMethodOrder) {
 // gaps are paper 0.01, visibility 0.005, global 0. Instance 1 has no global method; instance
 // 2's global run failed: no gap for either.
 TEST(CampaignRows, GapsAgainstTheBestGlobalOptimum) {
-  std::vector<CampaignRow> rows{row(0, "paper", 101.0), row(0, "global", 100.0), row(0, "visibility", 100.5),
-                                row(1, "paper", 50.0),  row(2, "paper", 70.0),   row(2, "global", std::nullopt),
+  std::vector<CampaignRow> rows{row(0, "paper", 101.0),         row(0, "global", 100.0), row(0, "visibility", 100.5),
+                                row(1, "paper", 50.0),          row(2, "paper", 70.0),   row(2, "global", std::nullopt),
                                 row(0, "method1", std::nullopt)};
   rows[5].feasible.reset();
   fill_gaps(rows);

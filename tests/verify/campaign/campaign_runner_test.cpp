@@ -17,9 +17,8 @@ namespace fs = std::filesystem;
 class CampaignRunner : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("cellfly_campaign_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    root_ = fs::temp_directory_path() / ("cellfly_campaign_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_);
     config_.instances = 4;
@@ -123,7 +122,8 @@ TEST_F(CampaignRunner, ShardsMergeIntoTheUnshardedResult) {
   const CampaignOutcome s1 = run("s1", 2, {1, 2});
   EXPECT_EQ(s0.pairs_total, 8u);  // instances 0, 2, 4, 6
   EXPECT_EQ(s1.pairs_total, 8u);
-  for (const CampaignRow& r : read_campaign_csv((dir("s1") / "results.csv").string()).rows) EXPECT_EQ(r.instance % 2, 1u);
+  for (const CampaignRow& r : read_campaign_csv((dir("s1") / "results.csv").string()).rows)
+    EXPECT_EQ(r.instance % 2, 1u);
   std::vector<std::string> warnings;
   const CampaignOutcome m =
       merge_campaigns({dir("s1"), dir("s0")}, dir("merged"), [&](const std::string& w) { warnings.push_back(w); });
@@ -141,7 +141,8 @@ TEST_F(CampaignRunner, MergeRefusesMismatchedShards) {
   EXPECT_THROW(merge_campaigns({dir("s0"), dir("other")}, dir("m2")), std::invalid_argument);
   // A missing shard: merged, but incomplete and reported.
   std::vector<std::string> warnings;
-  const CampaignOutcome m = merge_campaigns({dir("s0")}, dir("m3"), [&](const std::string& w) { warnings.push_back(w); });
+  const CampaignOutcome m =
+      merge_campaigns({dir("s0")}, dir("m3"), [&](const std::string& w) { warnings.push_back(w); });
   EXPECT_FALSE(m.complete);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("1/2"), std::string::npos);

@@ -30,12 +30,12 @@ void expect_values(const std::vector<double>& got, const std::vector<double>& wa
 
 // raw step = span / 5, rounded to 1, 2 or 5 x 10^k (thresholds 1.5, 3, 7 on the mantissa).
 TEST(NiceStep, RoundsToOneTwoFive) {
-  EXPECT_DOUBLE_EQ(nice_step(10.0), 2.0);    // raw 2
-  EXPECT_DOUBLE_EQ(nice_step(0.74), 0.1);    // raw 0.148
-  EXPECT_DOUBLE_EQ(nice_step(50.0), 10.0);   // raw 10
-  EXPECT_DOUBLE_EQ(nice_step(30.0), 5.0);    // raw 6
-  EXPECT_DOUBLE_EQ(nice_step(2.4), 0.5);     // raw 0.48
-  EXPECT_DOUBLE_EQ(nice_step(40.0), 10.0);   // raw 8
+  EXPECT_DOUBLE_EQ(nice_step(10.0), 2.0);   // raw 2
+  EXPECT_DOUBLE_EQ(nice_step(0.74), 0.1);   // raw 0.148
+  EXPECT_DOUBLE_EQ(nice_step(50.0), 10.0);  // raw 10
+  EXPECT_DOUBLE_EQ(nice_step(30.0), 5.0);   // raw 6
+  EXPECT_DOUBLE_EQ(nice_step(2.4), 0.5);    // raw 0.48
+  EXPECT_DOUBLE_EQ(nice_step(40.0), 10.0);  // raw 8
   EXPECT_THROW((void)nice_step(0.0), std::invalid_argument);
 }
 

@@ -43,7 +43,7 @@ TEST(LineChart, DataToPixelsByHand) {
   EXPECT_EQ(chart.plot_top(), 44.0);
   EXPECT_EQ(chart.plot_right(), 696.0);
   EXPECT_EQ(chart.plot_bottom(), 424.0);
-  EXPECT_DOUBLE_EQ(chart.x_axis().to_px(5.0), 387.0);  // 78 + 618 / 2
+  EXPECT_DOUBLE_EQ(chart.x_axis().to_px(5.0), 387.0);   // 78 + 618 / 2
   EXPECT_DOUBLE_EQ(chart.y_axis().to_px(50.0), 234.0);  // 424 - 380 / 2
   const std::string svg = chart.svg();
   EXPECT_NE(svg.find("points=\"78.00,424.00 387.00,234.00 696.00,44.00 \""), std::string::npos) << svg;

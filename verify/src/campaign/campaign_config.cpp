@@ -63,7 +63,8 @@ void validate(const CampaignConfig& c) {
   }
   const core::LayoutOptions& g = c.layout;
   auto positive = [](double v, const char* what) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("campaign: layout ") + what + " must be positive");
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("campaign: layout ") + what + " must be positive");
   };
   positive(g.radius, "radius");
   positive(g.width, "width");
@@ -139,7 +140,8 @@ class Reader {
 
   // Unknown keys are errors here: a campaign is long, and a typo must not run on defaults.
   void only(const json& obj, const std::string& where, std::span<const std::string_view> keys) const {
-    if (!obj.is_object()) fail((where.empty() ? std::string("the campaign") : "\"" + where + "\"") + " must be an object");
+    if (!obj.is_object())
+      fail((where.empty() ? std::string("the campaign") : "\"" + where + "\"") + " must be an object");
     const std::vector<std::string> unknown = core::unknown_keys(obj, where, {keys});
     if (!unknown.empty()) fail(unknown.front());
   }
@@ -173,8 +175,8 @@ class Reader {
 CampaignConfig campaign_config_from_json(const json& doc, const std::string& source) {
   const Reader r(source);
   // shard, version and merged_from are what cellfly adds to a stored campaign.json: ignored.
-  static constexpr std::array kCampaignKeys{"instances"sv, "stations"sv, "seed"sv,    "methods"sv,    "layout"sv,
-                                            "method_options"sv, "shard"sv, "version"sv, "merged_from"sv};
+  static constexpr std::array kCampaignKeys{"instances"sv,      "stations"sv, "seed"sv,    "methods"sv,    "layout"sv,
+                                            "method_options"sv, "shard"sv,    "version"sv, "merged_from"sv};
   r.only(doc, "", kCampaignKeys);
   CampaignConfig c;
   r.unsigned_number(doc, "instances", c.instances);
@@ -199,7 +201,7 @@ CampaignConfig campaign_config_from_json(const json& doc, const std::string& sou
   }
   if (doc.contains("layout")) {
     const json& g = doc["layout"];
-    static constexpr std::array kLayoutKeys{"type"sv, "radius"sv, "width"sv, "height"sv,
+    static constexpr std::array kLayoutKeys{"type"sv, "radius"sv, "width"sv,           "height"sv,
                                             "isd"sv,  "jitter"sv, "hole_probability"sv};
     r.only(g, "layout", kLayoutKeys);
     if (g.contains("type")) {

@@ -74,10 +74,10 @@ const std::string& campaign_csv_columns() {
 
 std::string to_csv_line(const CampaignRow& r) {
   std::ostringstream os;
-  os << r.instance << ',' << r.seed << ',' << r.stations << ',' << r.layout << ',' << r.method << ',' << r.status
-     << ',' << (r.feasible ? (*r.feasible ? "1" : "0") : "") << ',' << optional_number(r.length) << ','
-     << optional_number(r.gap) << ',' << optional_number(r.certified_gap) << ',' << r.iterations << ','
-     << r.sequences << ',' << shortest(r.time_s);
+  os << r.instance << ',' << r.seed << ',' << r.stations << ',' << r.layout << ',' << r.method << ',' << r.status << ','
+     << (r.feasible ? (*r.feasible ? "1" : "0") : "") << ',' << optional_number(r.length) << ','
+     << optional_number(r.gap) << ',' << optional_number(r.certified_gap) << ',' << r.iterations << ',' << r.sequences
+     << ',' << shortest(r.time_s);
   return os.str();
 }
 
@@ -135,7 +135,8 @@ CampaignCsv read_campaign_csv(const std::string& path) {
       continue;
     }
     if (!columns_seen) {
-      if (line != campaign_csv_columns()) throw std::runtime_error(path + ": not a campaign results file (columns differ)");
+      if (line != campaign_csv_columns())
+        throw std::runtime_error(path + ": not a campaign results file (columns differ)");
       columns_seen = true;
       continue;
     }

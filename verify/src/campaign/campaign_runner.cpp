@@ -92,12 +92,9 @@ void write_final(const fs::path& out, const CampaignConfig& c, const Shard& shar
   std::string text = header(c, shard, rows.size(), expected);
   for (const CampaignRow& r : rows) text += to_csv_line(r) + '\n';
   core::write_file_atomically(out / kResultsFile, text);
-  nlohmann::ordered_json summary = {{"version", CELLFLY_VERSION},
-                  {"seed", c.seed},
-                  {"shard", to_string(shard)},
-                  {"rows", rows.size()},
-                  {"expected_rows", expected},
-                  {"complete", rows.size() >= expected}};
+  nlohmann::ordered_json summary = {{"version", CELLFLY_VERSION}, {"seed", c.seed},
+                                    {"shard", to_string(shard)},  {"rows", rows.size()},
+                                    {"expected_rows", expected},  {"complete", rows.size() >= expected}};
   summary.update(summarise(rows, c.methods));
   core::write_file_atomically(out / kSummaryFile, summary.dump(2) + "\n");
 }
@@ -265,14 +262,16 @@ CampaignOutcome run_campaign(const CampaignConfig& c, const fs::path& out, const
     }
   };
 
-  const unsigned threads = std::max(1u, std::min<unsigned>(o.threads, static_cast<unsigned>(std::max<std::size_t>(todo.size(), 1))));
+  const unsigned threads =
+      std::max(1u, std::min<unsigned>(o.threads, static_cast<unsigned>(std::max<std::size_t>(todo.size(), 1))));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
   journal.close();
 
-  outcome.failures = static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const CampaignRow& r) { return !r.feasible; }));
+  outcome.failures = static_cast<std::size_t>(
+      std::count_if(rows.begin(), rows.end(), [](const CampaignRow& r) { return !r.feasible; }));
   outcome.pairs_done = rows.size();
   outcome.complete = rows.size() >= outcome.pairs_total;
   outcome.interrupted = !outcome.complete && stopped();
@@ -334,7 +333,8 @@ CampaignOutcome merge_campaigns(const std::vector<fs::path>& shards, const fs::p
   CampaignOutcome outcome;
   outcome.pairs_total = config->total_pairs();
   outcome.pairs_done = rows.size();
-  outcome.failures = static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const CampaignRow& r) { return !r.feasible; }));
+  outcome.failures = static_cast<std::size_t>(
+      std::count_if(rows.begin(), rows.end(), [](const CampaignRow& r) { return !r.feasible; }));
   outcome.complete = rows.size() >= outcome.pairs_total;
   if (before_writing) before_writing();
   core::write_file_atomically(out / kConfigFile, stored_json(*config, Shard{}, shards).dump(2) + "\n");

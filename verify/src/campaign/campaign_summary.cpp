@@ -49,12 +49,9 @@ json method_summary(const std::vector<const CampaignRow*>& rows) {
     if (r->certified_gap) certified.push_back(*r->certified_gap);
     time.push_back(r->time_s);
   }
-  return {{"rows", rows.size()},
-          {"feasible", feasible},
-          {"infeasible", infeasible},
-          {"failed", failed},
-          {"gap", distribution(gap)},
-          {"certified_gap", distribution(certified)},
+  return {{"rows", rows.size()},         {"feasible", feasible},
+          {"infeasible", infeasible},    {"failed", failed},
+          {"gap", distribution(gap)},    {"certified_gap", distribution(certified)},
           {"time_s", distribution(time)}};
 }
 

@@ -94,8 +94,8 @@ std::string LineChart::svg() const {
   os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << options_.width << "\" height=\"" << options_.height
      << "\" viewBox=\"0 0 " << options_.width << ' ' << options_.height << "\">\n";
   os << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  os << "<defs><clipPath id=\"plot-area\"><rect x=\"" << l << "\" y=\"" << t << "\" width=\"" << r - l
-     << "\" height=\"" << b - t << "\"/></clipPath></defs>\n";
+  os << "<defs><clipPath id=\"plot-area\"><rect x=\"" << l << "\" y=\"" << t << "\" width=\"" << r - l << "\" height=\""
+     << b - t << "\"/></clipPath></defs>\n";
   os << "<g font-family=\"sans-serif\" font-size=\"12\">\n";
 
   // Grid lines and ticks.
@@ -130,8 +130,8 @@ std::string LineChart::svg() const {
 
   // Labels and title.
   if (!options_.x_label.empty()) {
-    os << "<text x=\"" << 0.5 * (l + r) << "\" y=\"" << options_.height - 14 << "\" text-anchor=\"middle\" font-size=\"13\" fill=\"#222\">"
-       << xml_escape(options_.x_label) << "</text>\n";
+    os << "<text x=\"" << 0.5 * (l + r) << "\" y=\"" << options_.height - 14
+       << "\" text-anchor=\"middle\" font-size=\"13\" fill=\"#222\">" << xml_escape(options_.x_label) << "</text>\n";
   }
   if (!options_.y_label.empty()) {
     const double cy = 0.5 * (t + b);
@@ -139,7 +139,8 @@ std::string LineChart::svg() const {
        << ")\" text-anchor=\"middle\" font-size=\"13\" fill=\"#222\">" << xml_escape(options_.y_label) << "</text>\n";
   }
   if (!options_.title.empty()) {
-    os << "<text x=\"" << 0.5 * options_.width << "\" y=\"26\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\" fill=\"#222\">"
+    os << "<text x=\"" << 0.5 * options_.width
+       << "\" y=\"26\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\" fill=\"#222\">"
        << xml_escape(options_.title) << "</text>\n";
   }
 
@@ -183,8 +184,9 @@ std::string LineChart::svg() const {
     if (m.text.empty() || !xa.drawable(m.x) || !ya.drawable(m.y)) continue;
     const double px = xa.to_px(m.x);
     const bool left = px > 0.5 * (l + r);
-    os << "<text x=\"" << px + (left ? -9 : 9) << "\" y=\"" << ya.to_px(m.y) + (m.label_below ? 18 : -8) << "\" text-anchor=\""
-       << (left ? "end" : "start") << "\" fill=\"" << m.colour << "\">" << xml_escape(m.text) << "</text>\n";
+    os << "<text x=\"" << px + (left ? -9 : 9) << "\" y=\"" << ya.to_px(m.y) + (m.label_below ? 18 : -8)
+       << "\" text-anchor=\"" << (left ? "end" : "start") << "\" fill=\"" << m.colour << "\">" << xml_escape(m.text)
+       << "</text>\n";
   }
 
   // Legend.

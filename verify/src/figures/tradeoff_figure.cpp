@@ -48,8 +48,8 @@ std::string tradeoff_svg(const core::EnergyParams& params, const core::TimeEnerg
   chart.add(boundary);
   chart.add(slow);
 
-  chart.mark({t.min_time.time, t.min_time.energy / 1000.0, "(Tmin, E_Tmin): " + speed_text("Vmax", t.max_speed),
-              "#d62728"});
+  chart.mark(
+      {t.min_time.time, t.min_time.energy / 1000.0, "(Tmin, E_Tmin): " + speed_text("Vmax", t.max_speed), "#d62728"});
   chart.mark({t.min_energy.time, t.min_energy.energy / 1000.0,
               "(T_Emin, Emin): " + speed_text("V_mr", t.min_energy_speed), "#1f77b4", true});
   if (t.min_power_speed < t.min_energy_speed && t.min_power_speed >= v_slow) {

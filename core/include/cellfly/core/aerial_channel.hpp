@@ -22,8 +22,8 @@ enum class Channel { FreeSpace, RmaAv, UmaAv, UmiAv };
 /// (22.5, 300] for UMa-AV and UMi-AV (TR 36.777 Table B-2; below those heights the report uses
 /// the terrestrial TR 38.901 models, which cellfly does not implement). Nothing for FreeSpace.
 struct HeightRange {
-  double above;     ///< exclusive lower bound, m
-  double at_most;   ///< inclusive upper bound, m
+  double above;    ///< exclusive lower bound, m
+  double at_most;  ///< inclusive upper bound, m
 };
 [[nodiscard]] std::optional<HeightRange> valid_heights(Channel c);
 /// The largest horizontal distance (m) of the model's validity: 10 km for RMa-AV, 4 km for

@@ -30,12 +30,12 @@ struct TransmitPower {
 /// first distance where P(snr >= s_min + margin) falls below coverage_probability.
 struct LinkBudget {
   Channel channel = Channel::FreeSpace;
-  double snr_ref_db = 80.0;    ///< gamma0 = P beta0 / sigma^2 at 1 m (free space at carrier_ghz), dB
-  double snr_min_db = 25.9;    ///< s_min, dB
-  double uav_altitude = 90.0;  ///< H, m
-  double gbs_height = 12.5;    ///< Hg, m
-  double carrier_ghz = 2.0;    ///< fc: the 3GPP path losses and the conversion of `power`
-  double margin_db = 0.0;      ///< kept inside the threshold: the radius holds snr >= s_min + margin
+  double snr_ref_db = 80.0;            ///< gamma0 = P beta0 / sigma^2 at 1 m (free space at carrier_ghz), dB
+  double snr_min_db = 25.9;            ///< s_min, dB
+  double uav_altitude = 90.0;          ///< H, m
+  double gbs_height = 12.5;            ///< Hg, m
+  double carrier_ghz = 2.0;            ///< fc: the 3GPP path losses and the conversion of `power`
+  double margin_db = 0.0;              ///< kept inside the threshold: the radius holds snr >= s_min + margin
   double coverage_probability = 0.95;  ///< 3GPP models: the probability the radius guarantees
   std::optional<TransmitPower> power;  ///< when the budget was given in physical units (snr_ref_db follows from it)
 

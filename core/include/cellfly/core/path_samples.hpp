@@ -9,10 +9,10 @@ namespace cellfly::core {
 
 /// The UAV at one instant of a planned flight.
 struct PathSample {
-  double t = 0.0;           ///< seconds since take-off, at the cruise speed
+  double t = 0.0;  ///< seconds since take-off, at the cruise speed
   Vec2 point{0.0, 0.0};
-  int station = -1;         ///< the serving station: the plan's association at this point
-  double distance = 0.0;    ///< horizontal distance to it, m
+  int station = -1;       ///< the serving station: the plan's association at this point
+  double distance = 0.0;  ///< horizontal distance to it, m
 };
 
 /// The plan's path sampled every `dt` seconds at `speed` (m/s) from the start, then the goal as

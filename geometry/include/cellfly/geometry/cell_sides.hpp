@@ -14,12 +14,12 @@ struct alignas(64) CellSide {
   Vec2 end0{0.0, 0.0};
   Vec2 end1{0.0, 0.0};
   double length = 0.0;
-  int next = -1;        ///< the cell across it
-  int twin = -1;        ///< the index of the same portal, seen from `next`, in CellSides::sides
-  int corner0 = -1;     ///< corner id at end0, or -1
+  int next = -1;     ///< the cell across it
+  int twin = -1;     ///< the index of the same portal, seen from `next`, in CellSides::sides
+  int corner0 = -1;  ///< corner id at end0, or -1
   int corner1 = -1;
-  int next_begin = 0;   ///< where the sides of `next` begin in CellSides::sides
-  int next_sides = 0;   ///< how many sides `next` has (1: a dead end)
+  int next_begin = 0;  ///< where the sides of `next` begin in CellSides::sides
+  int next_sides = 0;  ///< how many sides `next` has (1: a dead end)
 
   /// end0 + s (end1 - end0), exactly end0 / end1 at s = 0 / 1 (as Portal::point).
   [[nodiscard]] Vec2 point(double s) const {

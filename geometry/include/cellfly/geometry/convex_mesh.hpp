@@ -19,7 +19,7 @@ struct Portal {
   bool corner0 = false;
   bool corner1 = false;
   bool bridge = false;  ///< removing it disconnects the cells (set from a BridgeTree, for the search)
-  int vertex0 = -1;  ///< id of the corner at end0 shared by every portal ending there, or -1
+  int vertex0 = -1;     ///< id of the corner at end0 shared by every portal ending there, or -1
   int vertex1 = -1;
 
   [[nodiscard]] int other(int cell) const { return cell == cell_a ? cell_b : cell_a; }
@@ -50,7 +50,8 @@ struct ConvexMesh {
   /// order_dead_ends_last has run.
   [[nodiscard]] std::span<const int> through_portals_of(int cell) const {
     const std::span<const int> row = portals_of(cell);
-    return through_counts.empty() ? row : row.first(static_cast<std::size_t>(through_counts[static_cast<std::size_t>(cell)]));
+    return through_counts.empty() ? row
+                                  : row.first(static_cast<std::size_t>(through_counts[static_cast<std::size_t>(cell)]));
   }
   /// Fills the rows from `portals` (in portal order) for `cells` cells.
   void index_portals(std::size_t cells);

@@ -47,9 +47,9 @@ struct CornerGraph {
   std::vector<int> portal_of;  ///< corner -> the decomposition portal it ends
   /// 1 where more cells than its portal's two meet at the corner (three circles through one point)
   std::vector<char> more_cells;
-  CellSides sides;             ///< the decomposition's cells' sides, with corner ids, for the sweeps
-  std::vector<int> offsets;        ///< edges of corner c: edges[offsets[c] .. offsets[c + 1])
-  std::vector<CornerEdge> edges;   ///< both directions of every segment
+  CellSides sides;                ///< the decomposition's cells' sides, with corner ids, for the sweeps
+  std::vector<int> offsets;       ///< edges of corner c: edges[offsets[c] .. offsets[c + 1])
+  std::vector<CornerEdge> edges;  ///< both directions of every segment
   /// Segments in the coverage that are taut at one end only: from that end, a path may take
   /// them to *end* at the other (for exact distances to corners, not for search).
   std::vector<int> end_offsets;
@@ -75,7 +75,8 @@ struct CornerGraph {
   [[nodiscard]] std::span<const CornerEdge> onward_edges(int c, float arrival) const;
   /// onward_edges for a corner whose edges (sorted by angle) are `all` and whose free_angle
   /// is `base` (for callers that keep these elsewhere).
-  [[nodiscard]] static std::span<const CornerEdge> onward_run(std::span<const CornerEdge> all, float base, float arrival) {
+  [[nodiscard]] static std::span<const CornerEdge> onward_run(std::span<const CornerEdge> all, float base,
+                                                              float arrival) {
     if (std::isnan(base)) return all;
     constexpr float kTwoPiF = 6.28318530717958647692F;
     float a = arrival - base;
@@ -113,17 +114,17 @@ struct CornerGraph {
     return !((sa > margin && sb < -margin) || (sa < -margin && sb > margin));
   }
   [[nodiscard]] std::size_t memory_bytes() const {
-    return corners.capacity() * sizeof(Vec2) + wedges.capacity() * sizeof(CornerWedge) + free_angle.capacity() * sizeof(float) +
+    return corners.capacity() * sizeof(Vec2) + wedges.capacity() * sizeof(CornerWedge) +
+           free_angle.capacity() * sizeof(float) +
            (portal_of.capacity() + offsets.capacity() + end_offsets.capacity()) * sizeof(int) + more_cells.capacity() +
-           sides.memory_bytes() +
-           (edges.capacity() + end_edges.capacity()) * sizeof(CornerEdge);
+           sides.memory_bytes() + (edges.capacity() + end_edges.capacity()) * sizeof(CornerEdge);
   }
 };
 
 /// Scratch storage of visibility sweeps, reused from one sweep to the next.
 struct VisibilityScratch {
   struct Cone {
-    Vec2 a;     // the cone's two rays pass through a and b, on the side it enters by
+    Vec2 a;  // the cone's two rays pass through a and b, on the side it enters by
     Vec2 b;
     int twin;   // that side's index in CornerGraph::sides (seen from the cell entered)
     int begin;  // the cell entered: its sides' first index and count
@@ -149,13 +150,13 @@ struct VisibilityScratch {
 /// `cells` (the cells whose closure holds p, seen whole). With `upper_half`, only the corners q
 /// with q.y >= p.y are looked for (some of those with q.y == p.y may be missed or repeated from
 /// the other end).
-void visible_corners(const CornerGraph& graph, const Vec2& p,
-                     std::span<const int> cells, double tol, VisibilityScratch& scratch, std::vector<int>& out,
-                     bool upper_half = false);
+void visible_corners(const CornerGraph& graph, const Vec2& p, std::span<const int> cells, double tol,
+                     VisibilityScratch& scratch, std::vector<int>& out, bool upper_half = false);
 
 /// The cells whose closure holds corner c (into `cells`): the two of its portal, and across any
 /// portal of theirs that passes through it (three circles through one point).
-void cells_at_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol, std::vector<int>& cells);
+void cells_at_corner(const CoverageDecomposition& dec, const CornerGraph& graph, int c, double tol,
+                     std::vector<int>& cells);
 
 /// Appends to `out` every corner that corner c sees (c itself excluded): visible_corners from
 /// every cell whose closure holds c.

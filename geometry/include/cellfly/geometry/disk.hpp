@@ -16,9 +16,7 @@ struct Disk {
     return (p - center).squaredNorm() <= r * r;
   }
   /// Membership with no tolerance (double arithmetic, not exact).
-  [[nodiscard]] bool contains_strict(const Vec2& p) const {
-    return (p - center).squaredNorm() <= radius * radius;
-  }
+  [[nodiscard]] bool contains_strict(const Vec2& p) const { return (p - center).squaredNorm() <= radius * radius; }
   /// Signed distance to the circle: negative inside.
   [[nodiscard]] double signed_distance(const Vec2& p) const { return (p - center).norm() - radius; }
 };

@@ -21,8 +21,7 @@ namespace cellfly::geometry {
 /// homogeneous), so the value is a valid lower bound on every path's length for any finite y.
 /// Mathematically, lower bound <= LB(y / M) <= min path length (+inf when a region is empty).
 /// Throws std::invalid_argument when y.size() != disks.size() or disks is empty.
-double dual_lower_bound(const Vec2& start, const Vec2& goal, std::span<const Disk> disks,
-                        std::span<const Vec2> y);
+double dual_lower_bound(const Vec2& start, const Vec2& goal, std::span<const Disk> disks, std::span<const Vec2> y);
 
 /// A lower bound on min_{u in a ∩ b} c . u, with directed rounding: the value of the support
 /// point of the lens in direction -c, rounded down; where the interval case test between "on

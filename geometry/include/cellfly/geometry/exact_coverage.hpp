@@ -28,8 +28,8 @@ struct UncoveredPiece {
 
 /// The exact answer to: does the closed segment pq lie in the union of the closed disks?
 struct SegmentCoverage {
-  bool covered = false;                 ///< exact
-  std::vector<UncoveredPiece> uncovered;///< in order along pq; empty exactly when covered
+  bool covered = false;                   ///< exact
+  std::vector<UncoveredPiece> uncovered;  ///< in order along pq; empty exactly when covered
   /// The parameter where pq first leaves the union (the infimum of the uncovered set: 0 when p
   /// is uncovered, else a point on a circle): approximate. None when covered.
   std::optional<double> first_uncovered;

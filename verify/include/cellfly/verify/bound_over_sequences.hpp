@@ -11,8 +11,8 @@ namespace cellfly::verify {
 
 /// Limits of lower_bound_over_sequences: a search beyond them gives no bound.
 struct SequencesBoundBudget {
-  std::size_t max_stations = 32;     ///< larger networks are not searched
-  std::size_t max_sequences = 500;   ///< complete sequences evaluated
+  std::size_t max_stations = 32;      ///< larger networks are not searched
+  std::size_t max_sequences = 500;    ///< complete sequences evaluated
   std::size_t max_expansions = 3000;  ///< partial sequences generated
 };
 

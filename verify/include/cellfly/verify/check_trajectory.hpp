@@ -48,12 +48,12 @@ class PreparedNetwork {
 
 /// A maximal stretch of the path outside the coverage, merged across waypoints.
 struct UncoveredStretch {
-  Vec2 from{0.0, 0.0};          ///< where the path leaves the coverage (a covered point on a circle, or an uncovered path end)
-  Vec2 to{0.0, 0.0};            ///< where it comes back (or the uncovered end)
-  double length = 0.0;          ///< approximate (double)
-  double max_violation_m = 0.0; ///< rigorous upper bound on the distance of its points from the coverage
-  std::size_t first_segment = 0;///< segment index (waypoint i -> i+1) where it starts
-  std::vector<Vec2> points;     ///< the stretch as a polyline: from, the waypoints it passes, to
+  Vec2 from{0.0, 0.0};  ///< where the path leaves the coverage (a covered point on a circle, or an uncovered path end)
+  Vec2 to{0.0, 0.0};    ///< where it comes back (or the uncovered end)
+  double length = 0.0;  ///< approximate (double)
+  double max_violation_m = 0.0;   ///< rigorous upper bound on the distance of its points from the coverage
+  std::size_t first_segment = 0;  ///< segment index (waypoint i -> i+1) where it starts
+  std::vector<Vec2> points;       ///< the stretch as a polyline: from, the waypoints it passes, to
 };
 
 /// A piece of the path with its serving station: the one of least power distance
@@ -97,10 +97,10 @@ struct SequenceOptimumCheck {
 };
 
 struct TrajectoryCheck {
-  bool feasible = false;  ///< exact: every segment lies in the union of the closed disks
-  double length = 0.0;    ///< double sum of the segment lengths
+  bool feasible = false;                          ///< exact: every segment lies in the union of the closed disks
+  double length = 0.0;                            ///< double sum of the segment lengths
   std::array<double, 2> length_bounds{0.0, 0.0};  ///< rigorous: lo <= exact length <= hi
-  std::optional<Vec2> first_uncovered;             ///< where the path first leaves the coverage
+  std::optional<Vec2> first_uncovered;            ///< where the path first leaves the coverage
   std::vector<UncoveredStretch> uncovered;
   double uncovered_length = 0.0;  ///< approximate
   double max_violation_m = 0.0;   ///< rigorous upper bound over the uncovered stretches (0 when feasible)
@@ -111,12 +111,12 @@ struct TrajectoryCheck {
   double min_margin_m = 0.0;
   std::vector<ServedLeg> legs;
   std::vector<HandoverPoint> handovers;
-  std::optional<OptimumCheck> optimum;  ///< none when the end points are not connected in the coverage
-  std::string optimum_status;           ///< core::to_string of the optimum's PlanStatus
-  std::optional<double> gap;            ///< (length - optimum) / optimum, when the optimum is positive
+  std::optional<OptimumCheck> optimum;                   ///< none when the end points are not connected in the coverage
+  std::string optimum_status;                            ///< core::to_string of the optimum's PlanStatus
+  std::optional<double> gap;                             ///< (length - optimum) / optimum, when the optimum is positive
   std::optional<SequenceOptimumCheck> sequence_optimum;  ///< when a feasible sequence is given
-  std::optional<double> duration_s;     ///< with times: last - first
-  std::optional<double> max_speed;      ///< with times: the largest segment length / time step, m/s
+  std::optional<double> duration_s;                      ///< with times: last - first
+  std::optional<double> max_speed;                       ///< with times: the largest segment length / time step, m/s
   std::vector<std::string> warnings;
   double wall_time_s = 0.0;
 };

@@ -14,11 +14,11 @@ using core::Vec2;
 /// evaluated by the project's one routine, core::sequence_exact::dual_lower_bound (directed
 /// rounding: `lower_bound` <= the exact LB(y / max(1, max |y_n|)) <= every path's length).
 struct DualBound {
-  double lower_bound = 0.0;      ///< LB(y), rounded down
-  std::vector<Vec2> y;           ///< y_1..y_N, the dual point certifying lower_bound
-  double initial_bound = 0.0;    ///< lower_bound before any repair step
-  int free_legs = 0;             ///< legs without a direction (vanished), repaired
-  int repair_steps = 0;          ///< projected-subgradient steps taken
+  double lower_bound = 0.0;    ///< LB(y), rounded down
+  std::vector<Vec2> y;         ///< y_1..y_N, the dual point certifying lower_bound
+  double initial_bound = 0.0;  ///< lower_bound before any repair step
+  int free_legs = 0;           ///< legs without a direction (vanished), repaired
+  int repair_steps = 0;        ///< projected-subgradient steps taken
 };
 
 /// LB(y) at y as given (no rescaling of y itself; see core::sequence_exact::dual_lower_bound).

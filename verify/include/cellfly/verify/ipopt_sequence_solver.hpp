@@ -18,16 +18,16 @@ struct IpoptSettings {
   std::vector<double> eps_schedule{1e-3};
   /// Polishes tried in turn: smoothed legs shorter than factor * eps count as vanished.
   std::vector<double> merge_factors{4.0, 32.0, 256.0};
-  double polish_eps = 1e-7;      ///< smoothing kept in the polish (removes the kink of a leg that vanishes unmerged)
+  double polish_eps = 1e-7;  ///< smoothing kept in the polish (removes the kink of a leg that vanishes unmerged)
   /// Weight of (w / 2) |x - x_smoothed|^2 in the polish (scaled units): the length is flat along
   /// non-turning handovers, and without it Newton steps there are unbounded.
   double polish_proximal = 1e-6;
-  double refine_factor = 0.1;    ///< eps shrinks by this while no polish is certified
+  double refine_factor = 0.1;  ///< eps shrinks by this while no polish is certified
   int max_refinements = 1;
-  double gap_tolerance = 1e-9;   ///< relative certified gap (dual bound) that ends the search
-  double tol = 1e-9;             ///< Ipopt's tol (and constr_viol_tol) in the polish
-  double smoothed_tol = 1e-4;    ///< Ipopt's tol in the smoothed stages (they only locate the answer)
-  int max_iterations = 300;      ///< per smoothed stage
+  double gap_tolerance = 1e-9;     ///< relative certified gap (dual bound) that ends the search
+  double tol = 1e-9;               ///< Ipopt's tol (and constr_viol_tol) in the polish
+  double smoothed_tol = 1e-4;      ///< Ipopt's tol in the smoothed stages (they only locate the answer)
+  int max_iterations = 300;        ///< per smoothed stage
   int max_polish_iterations = 60;  ///< per polish (a polish that needs more has merged wrongly)
   /// Stages started from a previous answer: barrier start and strategy.
   double warm_start_mu = 1e-8;

@@ -34,10 +34,10 @@ struct NloptSettings {
 };
 
 /// P3(B) by NLopt. `warm_start` holds u_1..u_{N-1} or is null. A `roundoff_limited` stop keeps
-/// its point when that point is feasible (status "ROUNDOFF_LIMITED"; statuses are NLopt's result names). The returned points are
-/// checked and clamped into their lenses; `length` is their polyline length. NLopt gives no
-/// constraint multipliers, so `lower_bound` comes from the smoothed stages' leg multipliers
-/// (gradient methods) or is -inf (COBYLA). Throws std::invalid_argument for an ill-posed problem.
+/// its point when that point is feasible (status "ROUNDOFF_LIMITED"; statuses are NLopt's result names). The returned
+/// points are checked and clamped into their lenses; `length` is their polyline length. NLopt gives no constraint
+/// multipliers, so `lower_bound` comes from the smoothed stages' leg multipliers (gradient methods) or is -inf
+/// (COBYLA). Throws std::invalid_argument for an ill-posed problem.
 SequenceSolution solve_with_nlopt(const SequenceProblem& problem, const std::vector<Vec2>* warm_start = nullptr,
                                   const NloptSettings& settings = {});
 

@@ -49,8 +49,7 @@ class SequenceChain {
   void jacobian_values(const double* x, double* values) const;
   /// Lower triangle of the Lagrangian's Hessian obj_factor * f + sum lambda_i g_i.
   void hessian_structure(int* rows, int* cols) const;
-  void hessian_values(const double* x, double eps, double obj_factor, const double* lambda,
-                      double* values) const;
+  void hessian_values(const double* x, double eps, double obj_factor, const double* lambda, double* values) const;
 
   /// Variables from points: u_0..u_N (size N+1) or the handovers u_1..u_{N-1} (size N-1);
   /// a node takes the mean of its points. Without points: the middle of each lens's chord on
@@ -79,9 +78,9 @@ class SequenceChain {
     int first = 0;  ///< first and last point index held
     int last = 0;
     bool fixed = false;
-    Vec2 point{0.0, 0.0};  ///< scaled position when fixed
+    Vec2 point{0.0, 0.0};    ///< scaled position when fixed
     Vec2 point_m{0.0, 0.0};  ///< the same in metres, exact (start, goal, tangency point)
-    int var = -1;          ///< index of the node among free nodes
+    int var = -1;            ///< index of the node among free nodes
     int first_constraint = 0;
     int constraint_end = 0;
   };
@@ -96,10 +95,10 @@ class SequenceChain {
   std::vector<char> point_fixed_;     ///< per point: start, goal or a tangency point
   std::vector<Vec2> point_fixed_at_;  ///< scaled position of those
   std::vector<Node> nodes_;
-  std::vector<core::Disk> disks_;      ///< scaled
-  std::vector<int> constraint_disk_;   ///< disk index per constraint
-  std::vector<int> constraint_var_;    ///< free-node index per constraint
-  std::vector<int> free_node_index_;   ///< node index of each free node
+  std::vector<core::Disk> disks_;        ///< scaled
+  std::vector<int> constraint_disk_;     ///< disk index per constraint
+  std::vector<int> constraint_var_;      ///< free-node index per constraint
+  std::vector<int> free_node_index_;     ///< node index of each free node
   std::vector<int> hessian_leg_offset_;  ///< per node k >= 1: first Hessian entry of leg (k-1, k), or -1
   Vec2 origin_{0.0, 0.0};
   double scale_ = 1.0;

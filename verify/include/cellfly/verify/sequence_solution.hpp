@@ -19,7 +19,7 @@ struct SequenceSolution {
   std::vector<Vec2> points;  ///< u_0..u_N
   double length = 0.0;
   long iterations = 0;
-  double kkt_error = 0.0;    ///< solver-reported optimality error, where it has one
+  double kkt_error = 0.0;  ///< solver-reported optimality error, where it has one
   double wall_time_s = 0.0;
 
   double primal_infeasibility = 0.0;  ///< final solve's constraint violation (inf_pr), scaled units

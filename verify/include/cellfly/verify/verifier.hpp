@@ -26,9 +26,9 @@ struct NamedSolver {
 std::vector<NamedSolver> default_solvers();
 
 struct VerifyOptions {
-  std::size_t max_sequences = 0;     ///< verify the best K evaluated sequences; 0: all of them
-  double agreement_tolerance = 1e-7; ///< check: solvers agree on the length to this (relative)
-  double optimality_tolerance = 1e-9;///< proved bracket (upper - lower) within this of upper: optimal
+  std::size_t max_sequences = 0;       ///< verify the best K evaluated sequences; 0: all of them
+  double agreement_tolerance = 1e-7;   ///< check: solvers agree on the length to this (relative)
+  double optimality_tolerance = 1e-9;  ///< proved bracket (upper - lower) within this of upper: optimal
   geometry::CertificateTolerance certificate_tolerance;
 };
 
@@ -44,7 +44,7 @@ std::string_view to_string(SequenceVerdict verdict);
 
 struct SequenceVerification {
   std::vector<int> sequence;
-  double planner_length = 0.0;              ///< the verified path's length (double arithmetic)
+  double planner_length = 0.0;  ///< the verified path's length (double arithmetic)
   long planner_iterations = 0;
   bool planner_converged = true;
   std::vector<Vec2> planner_points;
@@ -57,12 +57,12 @@ struct SequenceVerification {
   double max_violation_m = 0.0;   ///< rigorous upper bound on how far points lie outside their disks (0 if feasible)
 
   // -- rigorous: directed rounding
-  std::vector<Vec2> dual;          ///< y_1..y_N certifying lower_bound
-  double lower_bound = 0.0;        ///< LB(dual / max(1, max |y_n|)) rounded down: <= the optimum
-  double upper_bound = 0.0;        ///< the verified path's length rounded up
-  double certified_gap = 0.0;      ///< upper_bound - lower_bound, rounded up (>= 0)
-  double relative_gap = 0.0;       ///< certified_gap / upper_bound
-  double optimum_upper = 0.0;      ///< the reference path's length rounded up
+  std::vector<Vec2> dual;      ///< y_1..y_N certifying lower_bound
+  double lower_bound = 0.0;    ///< LB(dual / max(1, max |y_n|)) rounded down: <= the optimum
+  double upper_bound = 0.0;    ///< the verified path's length rounded up
+  double certified_gap = 0.0;  ///< upper_bound - lower_bound, rounded up (>= 0)
+  double relative_gap = 0.0;   ///< certified_gap / upper_bound
+  double optimum_upper = 0.0;  ///< the reference path's length rounded up
 
   // -- numerical checks (tolerances in options)
   double solver_spread = 0.0;                     ///< largest relative difference between solvers
@@ -74,10 +74,10 @@ struct SequenceVerification {
 };
 
 struct VerificationReport {
-  std::string method = "paper";               ///< whose path is verified
-  core::PlanResult plan;                      ///< that method's answer
-  std::vector<SequenceVerification> sequences;///< the method's own sequence first
-  std::string verdict;                        ///< of the chosen sequence (sequences.front())
+  std::string method = "paper";                 ///< whose path is verified
+  core::PlanResult plan;                        ///< that method's answer
+  std::vector<SequenceVerification> sequences;  ///< the method's own sequence first
+  std::string verdict;                          ///< of the chosen sequence (sequences.front())
   /// Rigorous, paper method only, when every evaluated sequence was verified: min(the branch
   /// and bound's pruned prefix bounds, every verified sequence's lower_bound), a lower bound on
   /// the length of every path through any association sequence. NaN when not available.
@@ -94,7 +94,8 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
                                      const std::vector<NamedSolver>& solvers, const VerifyOptions& options);
 
 /// Runs the paper planner on the scenario, then verifies the sequences it evaluated.
-VerificationReport verify_scenario(const core::Scenario& scenario, const core::paper::SequenceSearchOptions& search = {},
+VerificationReport verify_scenario(const core::Scenario& scenario,
+                                   const core::paper::SequenceSearchOptions& search = {},
                                    const VerifyOptions& options = {});
 
 /// Whether a method's answer can be verified: a feasible plan in association form (a

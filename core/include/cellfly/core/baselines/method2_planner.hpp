@@ -8,9 +8,9 @@
 namespace cellfly::core::baselines {
 
 struct Method2Options {
-  int quantisation = 8;                    ///< Q, points per lens (>= 1)
-  std::size_t max_points = 20'000'000;     ///< LimitError beyond this many quantised points
-  std::size_t max_edges = 400'000'000;     ///< LimitError beyond this many graph edges
+  int quantisation = 8;                 ///< Q, points per lens (>= 1)
+  std::size_t max_points = 20'000'000;  ///< LimitError beyond this many quantised points
+  std::size_t max_edges = 400'000'000;  ///< LimitError beyond this many graph edges
 };
 
 /// The first q terms of 1/2, 0, 1, 1/4, 3/4, 1/8, 3/8, 5/8, 7/8, 1/16, ...: parameters along a

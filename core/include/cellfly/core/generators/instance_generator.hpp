@@ -17,13 +17,13 @@ std::string_view to_string(Layout layout);
 
 struct LayoutOptions {
   Layout layout = Layout::Uniform;
-  std::size_t stations = 20;      ///< L
-  double width = 3000.0;          ///< uniform: box size, m
+  std::size_t stations = 20;  ///< L
+  double width = 3000.0;      ///< uniform: box size, m
   double height = 3000.0;
-  double radius = 500.0;          ///< coverage radius R, m
-  double isd = 800.0;             ///< hex: inter-site distance, m
-  double jitter = 0.1;            ///< hex: site displacement, fraction of isd (uniform in a disk)
-  double hole_probability = 0.05; ///< hex: chance that a site is missing
+  double radius = 500.0;           ///< coverage radius R, m
+  double isd = 800.0;              ///< hex: inter-site distance, m
+  double jitter = 0.1;             ///< hex: site displacement, fraction of isd (uniform in a disk)
+  double hole_probability = 0.05;  ///< hex: chance that a site is missing
 };
 
 /// A seeded random instance. Start and goal are covered points (rejection sampling inside the

@@ -15,7 +15,7 @@ struct CornerRecord {
   /// The power-cell components of its two cells ({-1, -1}: more than two cells meet there, and
   /// the corner is always entered).
   std::array<int, 2> components{-1, -1};
-  int edges_begin = 0;     ///< its edges are graph.edges[edges_begin .. the next record's)
+  int edges_begin = 0;      ///< its edges are graph.edges[edges_begin .. the next record's)
   float free_angle = 0.0F;  ///< graph.free_angle
 };
 

@@ -127,11 +127,11 @@ class GlobalNetwork {
   BoxGrid mesh_grid_;
   std::vector<int> component_;
   UavParams uav_;
-  double tol_ = 0.0;  // length tolerance of the predicates, metres
+  double tol_ = 0.0;                 // length tolerance of the predicates, metres
   bool every_end_numbered_ = false;  // every search-mesh portal end has a corner id
   std::vector<Disk> disks_;          // as given, for the fallback; released once dec_ holds them
   [[nodiscard]] const std::vector<Disk>& all_disks() const;
-  std::string degenerate_reason_;    // non-empty when the build failed a consistency check
+  std::string degenerate_reason_;  // non-empty when the build failed a consistency check
 
   void build(const GlobalOptions& options);
   [[nodiscard]] PlanResult exact_query(const Vec2& start, const Vec2& goal, QueryStats& stats) const;
@@ -145,7 +145,7 @@ class GlobalNetwork {
   // Marks the components a shortest path between cells `from` and cells `to` may use (those on
   // the bridge forest's path between theirs); returns the marks and their stamp (per thread).
   [[nodiscard]] std::pair<const std::uint32_t*, std::uint32_t> mark_allowed(const std::vector<int>& from,
-                                                                          const std::vector<int>& to) const;
+                                                                            const std::vector<int>& to) const;
   // The shortest path by the corner graph (start and goal do not see each other).
   [[nodiscard]] detail::SearchPath corner_path(const Vec2& start, const Vec2& goal, const std::vector<int>& start_cells,
                                                const std::vector<int>& goal_cells, QueryStats& stats) const;

@@ -15,6 +15,7 @@ namespace cellfly::core {
 /// at most max(1, (length + 2) / 4) of the longer of the two, or the shortest candidate that
 /// starts with `word` (3 characters or more: "snr_min" -> "snr_min_db"). Nothing when no
 /// candidate is near.
-[[nodiscard]] std::optional<std::string> did_you_mean(std::string_view word, std::span<const std::string_view> candidates);
+[[nodiscard]] std::optional<std::string> did_you_mean(std::string_view word,
+                                                      std::span<const std::string_view> candidates);
 
 }  // namespace cellfly::core

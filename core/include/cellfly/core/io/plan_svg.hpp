@@ -19,7 +19,7 @@ struct PlanDrawing {
 /// non-turning) and labelled "from→to" by station ids (up to 200 handovers in all), a legend
 /// and a scale bar. North up. `highlights` are polylines drawn wide in a
 /// warning colour under the trajectories (e.g. a path's uncovered stretches).
-std::string plan_svg(const Scenario& scenario, const std::vector<PlanDrawing>& plans,
-                     const std::string& title = "", const std::vector<std::vector<Vec2>>& highlights = {});
+std::string plan_svg(const Scenario& scenario, const std::vector<PlanDrawing>& plans, const std::string& title = "",
+                     const std::vector<std::vector<Vec2>>& highlights = {});
 
 }  // namespace cellfly::core

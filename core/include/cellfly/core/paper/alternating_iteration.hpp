@@ -13,11 +13,11 @@ struct AlternatingOptions {
 };
 
 struct AlternatingResult {
-  std::vector<Vec2> points;          ///< u_0 = start, u_1..u_{N-1} handovers, u_N = goal
-  std::vector<HandoverKind> kinds;   ///< Proposition 1 kind of each handover, from the final path
+  std::vector<Vec2> points;         ///< u_0 = start, u_1..u_{N-1} handovers, u_N = goal
+  std::vector<HandoverKind> kinds;  ///< Proposition 1 kind of each handover, from the final path
   double length = 0.0;
-  long iterations = 0;               ///< sweeps performed (the paper's Fig. 11 count)
-  bool converged = true;             ///< false when max_iterations stopped it
+  long iterations = 0;    ///< sweeps performed (the paper's Fig. 11 count)
+  bool converged = true;  ///< false when max_iterations stopped it
 };
 
 /// The paper's Algorithm 1 inner loop for one sequence (docs/math.md section 3 "Alternating iteration"):

@@ -11,8 +11,8 @@ namespace cellfly::core::paper {
 
 struct SequenceSearchOptions {
   bool branch_and_bound = true;
-  std::size_t max_sequences = 200000;   ///< cap on complete sequences evaluated
-  std::size_t max_expansions = 2000000; ///< cap on partial sequences generated
+  std::size_t max_sequences = 200000;    ///< cap on complete sequences evaluated
+  std::size_t max_expansions = 2000000;  ///< cap on partial sequences generated
   AlternatingOptions iteration;
   /// Bound every partial sequence below by the exact shortest path in the union (the
   /// visibility method) and evaluate that path's own association sequence first: no sequence

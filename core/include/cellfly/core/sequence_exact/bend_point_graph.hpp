@@ -11,7 +11,7 @@ struct BendPointPath {
   bool found = false;
   std::vector<Vec2> points;  ///< u_0..u_N
   double length = 0.0;
-  std::size_t nodes = 0;     ///< graph size, for statistics
+  std::size_t nodes = 0;  ///< graph size, for statistics
 };
 
 /// The shortest path for P3(B) among those that bend only at the start, the goal and the

@@ -25,10 +25,10 @@ struct SequenceOptimum {
   double length = 0.0;
   /// Dual bound of docs/math.md section 5 "Dual lower bound": no path for B is shorter.
   double lower_bound = 0.0;
-  bool certified = false;    ///< length - lower_bound within the gap tolerance
+  bool certified = false;  ///< length - lower_bound within the gap tolerance
   SequenceSolver solver = SequenceSolver::BendPointGraph;
   std::size_t graph_nodes = 0;
-  int newton_steps = 0;      ///< 0 when the bend-point graph alone was certified
+  int newton_steps = 0;  ///< 0 when the bend-point graph alone was certified
 };
 
 /// The exact optimum of P3(B). The optimal polyline bends only at points on two circles of the

@@ -8,8 +8,8 @@ namespace cellfly::core::visibility {
 
 struct VisibilityOptions {
   std::size_t max_corners = 2'000'000;  ///< LimitError beyond this many union corners
-  bool goal_heuristic = true;   ///< A* with the straight-line distance to the goal (else Dijkstra)
-  bool tangent_pruning = true;  ///< skip edges along which no shortest path can bend at a corner
+  bool goal_heuristic = true;           ///< A* with the straight-line distance to the goal (else Dijkstra)
+  bool tangent_pruning = true;          ///< skip edges along which no shortest path can bend at a corner
 };
 
 /// Counters of the last plan, for benchmarks and docs.

@@ -26,12 +26,12 @@ std::string to_string(const Shard& shard);
 
 /// What defines a campaign's rows (threads and shards do not).
 struct CampaignConfig {
-  std::size_t instances = 20;                  ///< per station count
-  std::vector<std::size_t> stations{10, 20};   ///< the L values, in order
-  core::LayoutOptions layout;                  ///< layout kind and geometry (its `stations` is ignored)
+  std::size_t instances = 20;                 ///< per station count
+  std::vector<std::size_t> stations{10, 20};  ///< the L values, in order
+  core::LayoutOptions layout;                 ///< layout kind and geometry (its `stations` is ignored)
   std::uint64_t seed = 1;
-  std::vector<std::string> methods{"paper"};   ///< in the order of the rows
-  core::MethodParameters method_options;  ///< every method reads its own
+  std::vector<std::string> methods{"paper"};  ///< in the order of the rows
+  core::MethodParameters method_options;      ///< every method reads its own
 
   [[nodiscard]] std::size_t total_instances() const { return instances * stations.size(); }
   [[nodiscard]] std::size_t total_pairs() const { return total_instances() * methods.size(); }

@@ -15,14 +15,14 @@ struct CampaignRow {
   std::size_t stations = 0;  ///< L
   std::string layout;
   std::string method;
-  std::string status;                    ///< core::PlanStatus name, or "limit" / "error"
-  std::optional<bool> feasible;          ///< empty when the method failed
-  std::optional<double> length;          ///< m, when feasible
-  std::optional<double> gap;             ///< (length - best global) / best global
-  std::optional<double> certified_gap;   ///< when the method certifies one
+  std::string status;                   ///< core::PlanStatus name, or "limit" / "error"
+  std::optional<bool> feasible;         ///< empty when the method failed
+  std::optional<double> length;         ///< m, when feasible
+  std::optional<double> gap;            ///< (length - best global) / best global
+  std::optional<double> certified_gap;  ///< when the method certifies one
   long iterations = 0;
-  long sequences = 0;                    ///< sequences evaluated
-  double time_s = 0.0;                   ///< wall time of the method on the instance
+  long sequences = 0;   ///< sequences evaluated
+  double time_s = 0.0;  ///< wall time of the method on the instance
 
   /// Every field except time_s (which differs from run to run) and gap (derived).
   [[nodiscard]] bool same_result(const CampaignRow& other) const;
@@ -38,7 +38,7 @@ CampaignRow parse_csv_line(const std::string& line);
 struct CampaignCsv {
   std::vector<std::string> comments;  ///< the '#' lines, without the leading "# "
   std::vector<CampaignRow> rows;
-  bool truncated_tail = false;        ///< the last line had no newline (a killed writer) and was dropped
+  bool truncated_tail = false;  ///< the last line had no newline (a killed writer) and was dropped
 };
 /// Reads a results file: '#' comment lines, the column line, rows. Throws std::runtime_error
 /// naming the file on a wrong column line or a malformed complete row.

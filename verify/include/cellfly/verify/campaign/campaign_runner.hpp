@@ -16,8 +16,8 @@ namespace cellfly::verify {
 struct CampaignRunOptions {
   unsigned threads = 1;
   Shard shard;
-  bool resume = false;                   ///< continue the campaign stored in the folder
-  const std::atomic<bool>* stop = nullptr;  ///< when set to true: finish running pairs, start no more
+  bool resume = false;                                       ///< continue the campaign stored in the folder
+  const std::atomic<bool>* stop = nullptr;                   ///< when set to true: finish running pairs, start no more
   std::function<void(const ProgressSnapshot&)> on_progress;  ///< after each pair (serialised)
   std::function<void(const std::string&)> on_warning;        ///< a method's failure, and the like
 };

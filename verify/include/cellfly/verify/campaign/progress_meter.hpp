@@ -8,10 +8,10 @@
 namespace cellfly::verify {
 
 struct ProgressSnapshot {
-  std::size_t done = 0;      ///< pairs completed, including those of earlier runs
-  std::size_t total = 0;     ///< pairs in the campaign (or shard)
-  std::size_t resumed = 0;   ///< pairs already done when this run started (not in the rate)
-  double elapsed_s = 0.0;    ///< since this run started
+  std::size_t done = 0;     ///< pairs completed, including those of earlier runs
+  std::size_t total = 0;    ///< pairs in the campaign (or shard)
+  std::size_t resumed = 0;  ///< pairs already done when this run started (not in the rate)
+  double elapsed_s = 0.0;   ///< since this run started
 };
 
 /// "12s", "3:07", "1:05:09".
