@@ -54,6 +54,20 @@ if(CELLFLY_BUILD_CLI AND CELLFLY_INSTALL AND NOT CELLFLY_SANITIZE)
   set_tests_properties(package_consumer PROPERTIES TIMEOUT 300 LABELS package COST 1000)
 endif()
 
+# The C++ style (.clang-format): checked with the clang-format it was written for; another
+# version formats some constructs differently, so the check is registered only with version 14.
+find_program(CELLFLY_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(CELLFLY_CLANG_FORMAT)
+  execute_process(COMMAND ${CELLFLY_CLANG_FORMAT} --version OUTPUT_VARIABLE clang_format_version)
+endif()
+if(CELLFLY_CLANG_FORMAT AND clang_format_version MATCHES "version 14\\.")
+  add_test(NAME format_check
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CELLFLY_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/format/format_check.cmake)
+else()
+  message(STATUS "clang-format 14 not found: format_check is not registered")
+endif()
+
 if(CELLFLY_FUZZ)
   add_subdirectory(fuzz)
 endif()
