@@ -2,6 +2,7 @@
 
 import csv
 
+import numpy as np
 import pytest
 
 import cellfly
@@ -49,9 +50,15 @@ def test_config_dict_and_layout_keywords(tmp_path):
 
 def test_pandas_takes_the_rows(tmp_path):
     pandas = pytest.importorskip("pandas")
-    rows = cellfly.campaign(tmp_path / "out", instances=1, stations=[5], methods=["paper"])
+    rows = cellfly.campaign(tmp_path / "out", instances=4, stations=[5], methods=["paper"])
     frame = pandas.DataFrame(rows)
-    assert list(frame.columns) == cellfly.CAMPAIGN_COLUMNS and len(frame) == 1
+    assert list(frame.columns) == cellfly.CAMPAIGN_COLUMNS and len(frame) == 4
+    # The same table as pandas reads it from the CSV the campaign wrote (lengths of infeasible
+    # instances are empty there and None in the rows: NaN both ways).
+    from_file = pandas.read_csv(tmp_path / "out" / "results.csv", comment="#")
+    assert list(from_file["instance"]) == list(frame["instance"])
+    assert list(from_file["feasible"].astype(bool)) == list(frame["feasible"].astype(bool))
+    assert np.allclose(from_file["length"].astype(float), frame["length"].astype(float), rtol=1e-12, equal_nan=True)
 
 
 def test_campaign_errors(tmp_path):
