@@ -54,14 +54,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   check(sc);
-  // What the loader accepted, written back and read again, is the same scenario.
+  // What the loader accepted, written back and read again, is the same scenario: bit for bit
+  // in planar metres; a lon/lat scenario is written back in degrees and projected again, which
+  // rounds, so there its points agree to a micrometre.
   const Scenario again = parse_scenario(scenario_to_json(sc), "round trip");
+  const double tolerance = sc.projection ? 1e-6 : 0.0;
+  const auto same = [tolerance](const cellfly::core::Vec2& a, const cellfly::core::Vec2& b) {
+    return tolerance == 0.0 ? a == b : (a - b).norm() <= tolerance;
+  };
   if (again.stations.size() != sc.stations.size()) fail("round trip changed the station count");
   for (std::size_t i = 0; i < sc.stations.size(); ++i) {
     const Station& a = sc.stations[i];
     const Station& b = again.stations[i];
-    if (a.id != b.id || a.position != b.position || a.radius != b.radius) fail("round trip changed a station");
+    if (a.id != b.id || !same(a.position, b.position) || a.radius != b.radius) fail("round trip changed a station");
   }
-  if (again.start != sc.start || again.goal != sc.goal || again.name != sc.name) fail("round trip changed the ends");
+  if (!same(again.start, sc.start) || !same(again.goal, sc.goal) || again.name != sc.name) {
+    fail("round trip changed the ends");
+  }
   return 0;
 }
