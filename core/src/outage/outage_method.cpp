@@ -1,6 +1,7 @@
 #include "cellfly/core/outage/outage_method.hpp"
 
 #include "cellfly/core/outage/outage_planner.hpp"
+#include "cellfly/core/sequence_search_parameters.hpp"
 
 namespace cellfly::core::outage {
 
@@ -12,16 +13,9 @@ MethodDescription outage_method() {
       "exact shortest path that may leave the coverage within the scenario's outage limits "
       "(--max-outage, --total-outage): branch and bound over the outage graph, exact per-sequence solve";
   m.parameters = {
-      ParameterSpec::on_off(
-          "branch_and_bound", d.branch_and_bound,
-          "branch and bound: prune partial sequences by a lower bound (off: enumerate every sequence)")
-          .with_flag("no-bound"),
-      ParameterSpec::count("max_sequences", static_cast<long long>(d.max_sequences),
-                           "cap on candidate sequences evaluated")
-          .at_least(1),
-      ParameterSpec::count("max_expansions", static_cast<long long>(d.max_expansions),
-                           "cap on partial sequences expanded")
-          .at_least(1),
+      branch_and_bound_parameter(d.branch_and_bound),
+      max_sequences_parameter(d.max_sequences),
+      max_expansions_parameter(d.max_expansions),
   };
   m.make = [](const MethodParameters& p) { return std::make_unique<OutagePlanner>(outage_search_options(p)); };
   return m;

@@ -1,6 +1,7 @@
 #include "cellfly/core/paper/paper_method.hpp"
 
 #include "cellfly/core/paper/paper_planner.hpp"
+#include "cellfly/core/sequence_search_parameters.hpp"
 
 namespace cellfly::core::paper {
 
@@ -15,20 +16,13 @@ MethodDescription paper_method() {
       ParameterSpec::real("tolerance", d.iteration.tolerance, "relative stopping tolerance of the handover iteration")
           .above(0.0),
       ParameterSpec::count("max_iterations", d.iteration.max_iterations, "cap on sweeps per sequence").at_least(1),
-      ParameterSpec::on_off(
-          "branch_and_bound", d.branch_and_bound,
-          "branch and bound: prune partial sequences by a lower bound (off: enumerate every sequence)")
-          .with_flag("no-bound"),
+      branch_and_bound_parameter(d.branch_and_bound),
       ParameterSpec::on_off("optimum_floor", d.optimum_floor,
                             "the union-optimum floor: bound sequences below by the union's optimum and seed its "
                             "sequence (off: prefix bounds alone)")
           .with_flag("no-optimum-floor"),
-      ParameterSpec::count("max_sequences", static_cast<long long>(d.max_sequences),
-                           "cap on candidate sequences evaluated")
-          .at_least(1),
-      ParameterSpec::count("max_expansions", static_cast<long long>(d.max_expansions),
-                           "cap on partial sequences expanded")
-          .at_least(1),
+      max_sequences_parameter(d.max_sequences),
+      max_expansions_parameter(d.max_expansions),
   };
   m.make = [](const MethodParameters& p) { return std::make_unique<PaperPlanner>(paper_search_options(p)); };
   return m;
