@@ -18,6 +18,8 @@ option(CELLFLY_INSTALL "Install rules and the cellfly CMake package (cmake --ins
 option(CELLFLY_WERROR "Treat warnings as errors on cellfly's own targets" OFF)
 set(CELLFLY_PROGRAM_FLAGS "" CACHE STRING
     "Extra compile flags for the test, example and command-line programs, not the libraries")
+set(CELLFLY_TEST_FLAGS "-O1" CACHE STRING
+    "Compile flags for the test programs, before CELLFLY_PROGRAM_FLAGS (empty: the build type's)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

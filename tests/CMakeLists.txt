@@ -15,6 +15,12 @@ function(cellfly_test_suite dir)
   target_compile_definitions(test_${dir} PRIVATE
     CELLFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CELLFLY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The tests are thin over the libraries, which keep the build type's -O3; at -O1 their
+  # template-heavy gtest, rapidcheck and JSON code compiles in about two thirds of the time.
+  if(CELLFLY_TEST_FLAGS)
+    separate_arguments(test_flags UNIX_COMMAND "${CELLFLY_TEST_FLAGS}")
+    target_compile_options(test_${dir} PRIVATE ${test_flags})
+  endif()
   cellfly_program(test_${dir})
   gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
@@ -23,9 +29,6 @@ cellfly_test_suite(geometry cellfly::geometry)
 cellfly_test_suite(core cellfly::core)
 # The core tests also check a few of the library's internal pieces (core/src/global/*.hpp).
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
-# The geodetic tests check against PROJ's own geodesics (geodesic.h).
-find_package(PROJ CONFIG REQUIRED)
-target_link_libraries(test_core PRIVATE PROJ::proj)
 cellfly_test_suite(verify cellfly::verify)
 if(CELLFLY_BUILD_CLI)
   cellfly_test_suite(cli cellfly::core)
