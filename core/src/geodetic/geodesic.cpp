@@ -23,6 +23,13 @@ double geodesic_distance(Vec2 a, Vec2 b) {
   return s12;
 }
 
+Vec2 geodesic_destination(Vec2 from, double azimuth_deg, double metres) {
+  double lat = 0.0;
+  double lon = 0.0;
+  geod_direct(&wgs84(), from.y(), from.x(), azimuth_deg, metres, &lat, &lon, nullptr);
+  return {lon, lat};
+}
+
 double geodesic_length(const std::vector<Vec2>& lonlat) {
   double sum = 0.0;
   for (std::size_t i = 1; i < lonlat.size(); ++i) sum += geodesic_distance(lonlat[i - 1], lonlat[i]);

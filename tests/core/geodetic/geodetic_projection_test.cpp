@@ -3,8 +3,6 @@
 #include <cmath>
 #include <vector>
 
-#include <geodesic.h>
-
 #include "cellfly/core/geodetic/geodesic.hpp"
 #include "cellfly/core/geodetic/geodetic_projection.hpp"
 
@@ -13,12 +11,7 @@ namespace {
 
 // PROJ's own direct geodesic problem, independent of the projection under test.
 Vec2 destination(Vec2 from, double azimuth_deg, double metres) {
-  geod_geodesic g{};
-  geod_init(&g, 6378137.0, 1.0 / 298.257223563);
-  double lat = 0.0;
-  double lon = 0.0;
-  geod_direct(&g, from.y(), from.x(), azimuth_deg, metres, &lat, &lon, nullptr);
-  return {lon, lat};
+  return geodesic_destination(from, azimuth_deg, metres);
 }
 
 const std::vector<Vec2> kCentres{{0.0, 0.0},     {13.4, 52.5},  {-70.6, -33.4},

@@ -5,8 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include <geodesic.h>
-
+#include "cellfly/core/geodetic/geodesic.hpp"
 #include "cellfly/core/geodetic/lonlat_scenario.hpp"
 #include "cellfly/core/io/plan_json.hpp"
 #include "cellfly/core/planner_registry.hpp"
@@ -15,26 +14,8 @@
 namespace cellfly::core {
 namespace {
 
-const geod_geodesic& wgs84() {
-  static const geod_geodesic g = [] {
-    geod_geodesic e{};
-    geod_init(&e, 6378137.0, 1.0 / 298.257223563);
-    return e;
-  }();
-  return g;
-}
-
 Vec2 destination(Vec2 from, double azimuth_deg, double metres) {
-  double lat = 0.0;
-  double lon = 0.0;
-  geod_direct(&wgs84(), from.y(), from.x(), azimuth_deg, metres, &lat, &lon, nullptr);
-  return {lon, lat};
-}
-
-double geodesic(Vec2 a, Vec2 b) {
-  double s12 = 0.0;
-  geod_inverse(&wgs84(), a.y(), a.x(), b.y(), b.x(), &s12, nullptr, nullptr);
-  return s12;
+  return geodesic_destination(from, azimuth_deg, metres);
 }
 
 std::string lonlat_text(Vec2 p) {
@@ -79,7 +60,7 @@ TEST(LonLatScenario, TwoHundredKilometreMissionsHaveTheGeodesicLength) {
     ASSERT_TRUE(sc.projection.has_value());
     const PlanResult r = make_planner("global", {})->plan(sc);
     ASSERT_TRUE(r.feasible()) << m.start.transpose();
-    const double truth = geodesic(m.start, goal);
+    const double truth = geodesic_distance(m.start, goal);
     EXPECT_NEAR(truth, 2e5, 1e-3);
     EXPECT_NEAR(r.length / truth, 1.0, 1e-4) << m.start.transpose() << " azimuth " << m.azimuth;
     const nlohmann::json doc = plan_to_json(r, sc);

@@ -12,6 +12,10 @@ using geometry::Vec2;
 /// metres (PROJ's geod_inverse, Karney's algorithm).
 double geodesic_distance(Vec2 a, Vec2 b);
 
+/// The [lon, lat] point `metres` along the geodesic from `from` at `azimuth_deg` (clockwise from
+/// north), PROJ's geod_direct.
+Vec2 geodesic_destination(Vec2 from, double azimuth_deg, double metres);
+
 /// The sum of geodesic_distance over consecutive [lon, lat] points.
 double geodesic_length(const std::vector<Vec2>& lonlat);
 
