@@ -4,7 +4,10 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -18,9 +21,54 @@ namespace cellfly::python {
 
 namespace {
 
+// The query workspaces of one network, each lent to one query at a time: Python threads may
+// query a network at once (the GIL is released), and each query needs a workspace of its own.
+class WorkspacePool {
+ public:
+  explicit WorkspacePool(const core::global::GlobalNetwork& network) : network_(network) {
+    idle_.push_back(std::make_unique<core::global::QueryWorkspace>(network_));
+  }
+
+  // A workspace for the lifetime of the lease, an idle one when there is one.
+  class Lease {
+   public:
+    explicit Lease(WorkspacePool& pool) : pool_(pool), workspace_(pool.take()) {}
+    ~Lease() { pool_.give_back(std::move(workspace_)); }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    core::global::QueryWorkspace& operator*() const { return *workspace_; }
+
+   private:
+    WorkspacePool& pool_;
+    std::unique_ptr<core::global::QueryWorkspace> workspace_;
+  };
+
+ private:
+  const core::global::GlobalNetwork& network_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<core::global::QueryWorkspace>> idle_;
+
+  std::unique_ptr<core::global::QueryWorkspace> take() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (!idle_.empty()) {
+        std::unique_ptr<core::global::QueryWorkspace> w = std::move(idle_.back());
+        idle_.pop_back();
+        return w;
+      }
+    }
+    return std::make_unique<core::global::QueryWorkspace>(network_);
+  }
+  void give_back(std::unique_ptr<core::global::QueryWorkspace> w) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    idle_.push_back(std::move(w));
+  }
+};
+
 struct NetworkObject {
   std::shared_ptr<const core::Scenario> scenario;
   std::unique_ptr<core::global::GlobalNetwork> network;
+  std::unique_ptr<WorkspacePool> workspaces;  // of `network`
 };
 
 core::global::GlobalOptions::Search search_kind(const std::string& name) {
@@ -44,11 +92,12 @@ std::vector<core::Vec2> point_rows(const py::handle& value, const char* what) {
   return out;
 }
 
-// Queries i = first, first + step, ... of starts -> goals into results.
-void answer(const core::global::GlobalNetwork& network, const std::vector<core::Vec2>& starts,
-            const std::vector<core::Vec2>& goals, std::size_t first, std::size_t step,
-            std::vector<core::PlanResult>& results) {
-  for (std::size_t i = first; i < starts.size(); i += step) results[i] = network.query(starts[i], goals[i]);
+// Queries i = first, first + step, ... of starts -> goals into results, with one workspace.
+void answer(const NetworkObject& n, const std::vector<core::Vec2>& starts, const std::vector<core::Vec2>& goals,
+            std::size_t first, std::size_t step, std::vector<core::PlanResult>& results) {
+  const WorkspacePool::Lease workspace(*n.workspaces);
+  for (std::size_t i = first; i < starts.size(); i += step)
+    results[i] = n.network->query(starts[i], goals[i], *workspace);
 }
 
 }  // namespace
@@ -63,9 +112,10 @@ start -> goal pair exactly as cellfly.plan(..., method="global") would.)")
       .def(py::init([](const ScenarioObject& s, const std::string& search) {
              core::global::GlobalOptions options;
              options.search = search_kind(search);
-             NetworkObject out{s.scenario, nullptr};
+             NetworkObject out{s.scenario, nullptr, nullptr};
              py::gil_scoped_release release;
              out.network = std::make_unique<core::global::GlobalNetwork>(*s.scenario, options);
+             out.workspaces = std::make_unique<WorkspacePool>(*out.network);
              return out;
            }),
            py::arg("scenario"), py::arg("search") = "auto")
@@ -76,7 +126,8 @@ start -> goal pair exactly as cellfly.plan(..., method="global") would.)")
             PlanObject out{{}, n.scenario, q};
             {
               py::gil_scoped_release release;
-              out.result = n.network->query(q.start, q.goal);
+              const WorkspacePool::Lease workspace(*n.workspaces);
+              out.result = n.network->query(q.start, q.goal, *workspace);
             }
             return out;
           },
@@ -95,15 +146,14 @@ start -> goal pair exactly as cellfly.plan(..., method="global") would.)")
             {
               py::gil_scoped_release release;
               if (threads == 1 || s.size() < 2) {
-                answer(*n.network, s, g, 0, 1, results);
+                answer(n, s, g, 0, 1, results);
               } else {
                 std::vector<std::exception_ptr> errors(threads);
                 std::vector<std::thread> workers;
                 for (unsigned t = 0; t < threads; ++t) {
                   workers.emplace_back([&, t] {
                     try {
-                      n.network->prepare_thread();
-                      answer(*n.network, s, g, t, threads, results);
+                      answer(n, s, g, t, threads, results);
                     } catch (...) {
                       errors[t] = std::current_exception();
                     }

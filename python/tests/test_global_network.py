@@ -2,6 +2,7 @@
 query_many against single queries."""
 
 import json
+import threading
 
 import numpy as np
 import pytest
@@ -58,6 +59,30 @@ def test_query_many_equals_single_queries(default_path):
         assert p.waypoints.dtype == np.float64
         assert p.waypoints.ndim == 2 and p.waypoints.shape[1] == 2
         assert p.waypoints.shape[0] >= 2 if p.feasible else p.waypoints.shape[0] == 0
+
+
+def test_python_threads_share_one_network(default_path):
+    """Python threads querying one network at once (each query borrows a workspace of its own)
+    get what one thread gets, in whatever order they ask."""
+    sc = cellfly.load_scenario(default_path)
+    starts, goals = random_queries(sc, 30, seed=5)
+    for search in ("intervals", "corners"):
+        net = cellfly.GlobalNetwork(sc, search=search)
+        single = [without_timing(net.query(s, g).to_dict()) for s, g in zip(starts, goals)]
+        answers = [dict() for _ in range(4)]
+
+        def work(k):
+            order = range(len(starts)) if k % 2 == 0 else reversed(range(len(starts)))
+            for i in order:
+                answers[k][i] = without_timing(net.query(starts[i], goals[i]).to_dict())
+
+        threads = [threading.Thread(target=work, args=(k,)) for k in range(4)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        for got in answers:
+            assert [got[i] for i in range(len(starts))] == single
 
 
 def test_search_kinds_agree(default_path):

@@ -49,8 +49,9 @@ const Network& network() {
 
 void run(benchmark::State& state, const verify::Trajectory& t) {
   const Network& n = network();
+  core::global::QueryWorkspace workspace(n.prepared->network());
   for (auto _ : state) {
-    const verify::TrajectoryCheck c = verify::check_trajectory(*n.prepared, n.scenario, t);
+    const verify::TrajectoryCheck c = verify::check_trajectory(*n.prepared, workspace, n.scenario, t);
     benchmark::DoNotOptimize(c.feasible);
   }
   state.counters["waypoints"] = static_cast<double>(t.waypoints.size());

@@ -124,6 +124,7 @@ std::string scale_row(const std::string& name, std::size_t stations, std::size_t
   const double rss_before = peak_rss_mb();
   const double t0 = cpu_seconds();
   const global::GlobalNetwork net(sc, options);
+  global::QueryWorkspace workspace(net);  // set up once, as the network's preprocessing
   const double prep = cpu_seconds() - t0;
   std::vector<double> ms;
   double feasible = 0.0;
@@ -132,7 +133,7 @@ std::string scale_row(const std::string& name, std::size_t stations, std::size_t
   for (const Query& q : pairs) {
     global::QueryStats st;
     const double c0 = cpu_seconds();
-    const PlanResult r = net.query(q.start, q.goal, &st);
+    const PlanResult r = net.query(q.start, q.goal, workspace, &st);
     ms.push_back(1e3 * (cpu_seconds() - c0));
     feasible += r.feasible() ? 1.0 : 0.0;
     straight += st.straight ? 1.0 : 0.0;
@@ -203,10 +204,11 @@ std::string versus_visibility_row(const std::string& name, std::size_t stations,
     const auto q = in_child(
         [&] {
           const global::GlobalNetwork net(sc);
-          (void)net.query(sc.start, sc.goal);  // warm-up
+          global::QueryWorkspace workspace(net);
+          (void)net.query(sc.start, sc.goal, workspace);  // warm-up
           const double t0 = cpu_seconds();
           const int reps = 20;
-          for (int k = 0; k < reps; ++k) (void)net.query(sc.start, sc.goal);
+          for (int k = 0; k < reps; ++k) (void)net.query(sc.start, sc.goal, workspace);
           return std::to_string((cpu_seconds() - t0) / reps);
         },
         600);

@@ -168,7 +168,14 @@ TrajectoryCheck check_trajectory(const core::Scenario& scenario, const Trajector
   return check_trajectory(network, scenario, trajectory);
 }
 
-TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenario& sc, const Trajectory& traj) {
+TrajectoryCheck check_trajectory(const PreparedNetwork& network, const core::Scenario& scenario,
+                                 const Trajectory& trajectory) {
+  core::global::QueryWorkspace workspace(network.network());
+  return check_trajectory(network, workspace, scenario, trajectory);
+}
+
+TrajectoryCheck check_trajectory(const PreparedNetwork& net, core::global::QueryWorkspace& workspace,
+                                 const core::Scenario& sc, const Trajectory& traj) {
   validate(sc, traj);
   const auto t0 = std::chrono::steady_clock::now();
   TrajectoryCheck out;
@@ -313,7 +320,7 @@ TrajectoryCheck check_trajectory(const PreparedNetwork& net, const core::Scenari
   if (!out.uncovered.empty()) out.first_uncovered = out.uncovered.front().from;
 
   // The optimum between the same end points.
-  const core::PlanResult opt = net.network().query(w.front(), w.back());
+  const core::PlanResult opt = net.network().query(w.front(), w.back(), workspace);
   out.optimum_status = std::string(core::to_string(opt.status));
   if (opt.feasible()) {
     OptimumCheck best;

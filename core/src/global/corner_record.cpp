@@ -1,4 +1,4 @@
-#include "cellfly/core/global/corner_record.hpp"
+#include "corner_record.hpp"
 
 #include "cellfly/geometry/huge_pages.hpp"
 

@@ -1,14 +1,15 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
-#include "cellfly/core/global/corner_record.hpp"
 #include "cellfly/core/global/global_network.hpp"
-#include "cellfly/core/global/landmarks.hpp"
 #include "cellfly/geometry/corner_graph.hpp"
+#include "corner_record.hpp"
+#include "landmarks.hpp"
 #include "search_path.hpp"
 
 namespace cellfly::core::global::detail {
@@ -33,10 +34,25 @@ struct CornerSearchInput {
   double tol = 1e-9;  ///< length tolerance (repeated bends closer than this are merged)
 };
 
-SearchPath corner_search(const CornerSearchInput& input, QueryStats& stats);
+/// The corner search's storage, reused by successive searches: valid where a corner's stamp is
+/// the current search's, so that a search neither allocates nor clears it.
+struct CornerSearchWorkspace {
+  struct Label {
+    double g;
+    double h;    // the bound at the corner (g + h is its key, as last pushed)
+    int parent;  // previous corner, -1 for the start
+    std::uint32_t stamp;
+    float arrival;  // the direction of the last leg, from the x axis
+  };
+  std::vector<Label> labels;
+  std::vector<double> to_goal;  // |corner goal| for the goal's corners (valid where goal_stamp matches)
+  std::vector<std::uint32_t> goal_stamp;
+  std::uint32_t stamp = 0;
 
-/// Sets up the calling thread's search storage for a graph of `corners` corners (else its
-/// first search pays for touching it: about a millisecond per megabyte on a fresh page).
-void prepare_corner_search(std::size_t corners);
+  /// Starts a search over a graph of `corners` corners (sizing the storage when needed).
+  void begin(std::size_t corners);
+};
+
+SearchPath corner_search(const CornerSearchInput& input, CornerSearchWorkspace& workspace, QueryStats& stats);
 
 }  // namespace cellfly::core::global::detail

@@ -28,9 +28,11 @@ PlanResult GlobalPlanner::plan(const Scenario& scenario) {
 
 std::vector<PlanResult> GlobalPlanner::plan_queries(const Scenario& scenario, const std::vector<Query>& queries) {
   const GlobalNetwork network(scenario, options_for(queries.size()));
+  QueryWorkspace workspace(network);
   std::vector<PlanResult> out;
   out.reserve(queries.size());
-  for (const Query& q : queries) out.push_back(network.query(q.start, q.goal));  // wall time: the query alone
+  for (const Query& q : queries)
+    out.push_back(network.query(q.start, q.goal, workspace));  // wall time: the query alone
   return out;
 }
 

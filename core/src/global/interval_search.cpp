@@ -17,32 +17,44 @@
 
 namespace cellfly::core::global::detail {
 
+void DirectionWorkspace::begin(std::size_t ids) {
+  if (nodes.capacity() == 0) {  // growth by doubling would touch fresh 4 KiB pages all the way
+    geometry::reserve_in_huge_pages(nodes, std::size_t{1} << 20);
+    geometry::reserve_in_huge_pages(heap, std::size_t{1} << 18);
+  }
+  if (roots.size() < ids) {
+    if (roots.capacity() < ids) geometry::reserve_in_huge_pages(roots, ids);
+    roots.assign(ids, RootBest{0.0, 0});
+    stamp = 0;
+  }
+  if (++stamp == 0) {  // wrapped around: forget every stamp
+    for (RootBest& r : roots) r.stamp = 0;
+    stamp = 1;
+  }
+  nodes.clear();
+  heap.clear();
+}
+
+void PortalIndex::begin(std::size_t portals) {
+  if (heads.size() < portals) {
+    if (heads.capacity() < portals) geometry::reserve_in_huge_pages(heads, portals);
+    heads.assign(portals, PortalHeads{{-1, -1}, 0});
+    stamp = 0;
+  }
+  if (++stamp == 0) {
+    for (PortalHeads& h : heads) h.stamp = 0;
+    stamp = 1;
+  }
+}
+
 namespace {
 
 using geometry::cross;
 using geometry::keep_non_negative;
 using geometry::Portal;
 
-// A root (the start or a corner) and the interval [lo, hi] of a portal's parameter that it
-// sees; `next` is the cell on the far side of the portal.
-struct Node {
-  Vec2 root;
-  double lo = 0.0;
-  double hi = 1.0;
-  double g = 0.0;    // path length origin -> root
-  double f = 0.0;    // the key: g + a lower bound on root -> interval, plus the potential there
-  int root_id = -1;  // -1 for the origin (see corner_id)
-  int portal = -1;
-  int next = -1;
-  int parent = -1;
-  int link = -1;  // the previous node this search made on the same portal
-};
+using Node = IntervalNode;
 
-struct OpenEntry {
-  double f;
-  double g;
-  int node;
-};
 struct OpenOrder {
   bool operator()(const OpenEntry& a, const OpenEntry& b) const { return a.f != b.f ? a.f > b.f : a.g < b.g; }
 };
@@ -74,78 +86,10 @@ Via best_via(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& t) {
   return {pt.norm(), a + u * ab, true};
 }
 
-// Per-thread storage reused by successive searches (no allocation or clearing per query):
-// the best g of each corner, valid when its stamp is the current search's.
-struct Workspace {
-  struct RootBest {
-    double g;
-    std::uint32_t stamp;  // g is valid when this is the current search's stamp
-  };
-  std::vector<RootBest> roots;  // one cache line serves both
-  std::uint32_t stamp = 0;
-  std::vector<Node> nodes;
-  std::vector<OpenEntry> heap;
-
-  void begin(std::size_t ids) {
-    if (nodes.capacity() == 0) {  // growth by doubling would touch fresh 4 KiB pages all the way
-      geometry::reserve_in_huge_pages(nodes, std::size_t{1} << 20);
-      geometry::reserve_in_huge_pages(heap, std::size_t{1} << 18);
-    }
-    if (roots.size() < ids) {
-      if (roots.capacity() < ids) geometry::reserve_in_huge_pages(roots, ids);
-      roots.assign(ids, RootBest{0.0, 0});
-      stamp = 0;
-    }
-    if (++stamp == 0) {  // wrapped around: forget every stamp
-      for (RootBest& r : roots) r.stamp = 0;
-      stamp = 1;
-    }
-    nodes.clear();
-    heap.clear();
-  }
-};
-
 // Roots are corners (the mesh's vertices) and, unless every portal end is a corner, the
 // portals' two ends.
 std::size_t root_ids(std::size_t vertices, bool every_end_numbered, std::size_t portals) {
   return vertices + (every_end_numbered ? 0 : 2 * portals);
-}
-
-// One per direction of the search.
-Workspace& workspace(int side) {
-  thread_local Workspace ws[2];
-  return ws[side];
-}
-
-// The latest node each direction made on each portal (each node links to the one before it),
-// in one entry: one read serves a node's own list and the other direction's.
-struct PortalHeads {
-  int last[2];
-  std::uint32_t stamp;
-};
-struct PortalIndex {
-  std::vector<PortalHeads> heads;
-  std::uint32_t stamp = 0;
-  void begin(std::size_t portals) {
-    if (heads.size() < portals) {
-      if (heads.capacity() < portals) geometry::reserve_in_huge_pages(heads, portals);
-      heads.assign(portals, PortalHeads{{-1, -1}, 0});
-      stamp = 0;
-    }
-    if (++stamp == 0) {
-      for (PortalHeads& h : heads) h.stamp = 0;
-      stamp = 1;
-    }
-  }
-  PortalHeads& at(int k) {
-    PortalHeads& h = heads[static_cast<std::size_t>(k)];
-    if (h.stamp != stamp) h = {{-1, -1}, stamp};
-    return h;
-  }
-};
-PortalIndex& portal_index() {
-  thread_local PortalIndex index;
-  return index;
 }
 
 // The best path found so far through a portal that both directions reached: the forward
@@ -164,7 +108,8 @@ struct Meeting {
 // the two directions may stop once their least keys add up to the best meeting.
 class IntervalSearch {
  public:
-  IntervalSearch(const SearchInput& in, QueryStats& stats, int side, Meeting& meeting)
+  IntervalSearch(const SearchInput& in, IntervalSearchWorkspace& workspace, QueryStats& stats, int side,
+                 Meeting& meeting)
       : in_(in),
         mesh_(*in.mesh),
         stats_(stats),
@@ -175,7 +120,8 @@ class IntervalSearch {
         origin_cells_(side == 0 ? in.start_cells : in.goal_cells),
         target_cells_(side == 0 ? in.goal_cells : in.start_cells),
         meeting_(meeting),
-        ws_(workspace(side)),
+        ws_(workspace.directions[side]),
+        portal_index_(workspace.portals),
         nodes_(ws_.nodes),
         open_(ws_.heap),
         vertex_ids_(static_cast<int>(in.vertex_count)) {
@@ -251,7 +197,8 @@ class IntervalSearch {
   const std::vector<int>& target_cells_;
   Meeting& meeting_;
   const IntervalSearch* opposite_ = nullptr;
-  Workspace& ws_;
+  DirectionWorkspace& ws_;
+  PortalIndex& portal_index_;
   std::vector<Node>& nodes_;
   std::vector<OpenEntry>& open_;  // a binary heap (OpenOrder)
   int vertex_ids_ = 0;
@@ -312,13 +259,13 @@ class IntervalSearch {
   [[nodiscard]] bool dominated(const Node& n) const {
     if (n.root_id == -1) return false;
     const std::size_t k = slot(n.root_id);
-    const Workspace::RootBest& best = ws_.roots[k];
+    const DirectionWorkspace::RootBest& best = ws_.roots[k];
     return best.stamp == ws_.stamp && best.g + eps_g_ < n.g;
   }
   // Records g as a way to reach corner `id`; false when it was reached more cheaply.
   bool claim_root(int id, double g) {
     const std::size_t k = slot(id);
-    Workspace::RootBest& best = ws_.roots[k];
+    DirectionWorkspace::RootBest& best = ws_.roots[k];
     if (best.stamp != ws_.stamp) {
       best = {g, ws_.stamp};
       return true;
@@ -361,7 +308,7 @@ class IntervalSearch {
     n.portal = k;
     n.next = next;
     n.parent = parent;
-    PortalHeads& heads = portal_index().at(k);
+    PortalHeads& heads = portal_index_.at(k);
     n.link = heads.last[side_];
     const int index = static_cast<int>(nodes_.size());
     heads.last[side_] = index;
@@ -518,11 +465,11 @@ class IntervalSearch {
 
 }  // namespace
 
-SearchPath interval_search(const SearchInput& input, QueryStats& stats) {
+SearchPath interval_search(const SearchInput& input, IntervalSearchWorkspace& workspace, QueryStats& stats) {
   Meeting meeting;
-  portal_index().begin(input.mesh->portals.size());
-  IntervalSearch forward(input, stats, 0, meeting);
-  IntervalSearch backward(input, stats, 1, meeting);
+  workspace.portals.begin(input.mesh->portals.size());
+  IntervalSearch forward(input, workspace, stats, 0, meeting);
+  IntervalSearch backward(input, workspace, stats, 1, meeting);
   forward.set_opposite(&backward);
   backward.set_opposite(&forward);
   forward.seed();
@@ -549,11 +496,12 @@ SearchPath interval_search(const SearchInput& input, QueryStats& stats) {
   return out;
 }
 
-void prepare_interval_search(const geometry::ConvexMesh& mesh, std::size_t vertex_count, bool every_end_numbered) {
+void IntervalSearchWorkspace::prepare(const geometry::ConvexMesh& mesh, std::size_t vertex_count,
+                                      bool every_end_numbered) {
   const std::size_t ids = root_ids(vertex_count, every_end_numbered, mesh.portals.size());
-  workspace(0).begin(ids);
-  workspace(1).begin(ids);
-  portal_index().begin(mesh.portals.size());
+  directions[0].begin(ids);
+  directions[1].begin(ids);
+  portals.begin(mesh.portals.size());
 }
 
 }  // namespace cellfly::core::global::detail

@@ -6,6 +6,7 @@
 
 #include "cellfly/core/global/global_network.hpp"
 #include "cellfly/geometry/convex_mesh.hpp"
+#include "interval_search_workspace.hpp"
 #include "search_path.hpp"
 
 namespace cellfly::core::global::detail {
@@ -32,11 +33,6 @@ struct SearchInput {
   std::uint32_t allowed_stamp = 0;
 };
 
-SearchPath interval_search(const SearchInput& input, QueryStats& stats);
-
-/// Sets up the calling thread's search storage for searches over `mesh` (with the vertex_count
-/// and every_end_numbered of their SearchInput), which the first search would otherwise touch
-/// for the first time.
-void prepare_interval_search(const geometry::ConvexMesh& mesh, std::size_t vertex_count, bool every_end_numbered);
+SearchPath interval_search(const SearchInput& input, IntervalSearchWorkspace& workspace, QueryStats& stats);
 
 }  // namespace cellfly::core::global::detail

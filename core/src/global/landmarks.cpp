@@ -1,4 +1,4 @@
-#include "cellfly/core/global/landmarks.hpp"
+#include "landmarks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <thread>
 
 #include "cellfly/core/global/global_planner.hpp"
 #include "cellfly/core/planner_registry.hpp"
@@ -218,42 +217,6 @@ TEST(GlobalNetwork, ManyQueriesOnOneNetwork) {
   EXPECT_NEAR(net.query({0.0, -0.9}, {1.6, -0.9}).length, 2.0 * std::sqrt(0.73), 1e-12);
   EXPECT_NEAR(net.query({0.0, 0.9}, {1.6, 0.9}).length, 2.0 * std::sqrt(0.73), 1e-12);
   EXPECT_NEAR(net.query({-0.5, 0.0}, {2.0, 0.0}).length, 2.5, 1e-12);
-}
-
-// The ring round a hole (GoesAroundAHole's hand length) queried from other threads, with and
-// without their storage set up first, by either search: the same answer, bit for bit, as on
-// the building thread.
-TEST(GlobalNetwork, QueriesFromOtherThreadsAgree) {
-  std::vector<Disk> ring;
-  for (int k = 0; k < 6; ++k) {
-    const double a = k * std::numbers::pi / 3.0;
-    ring.push_back({{1.8 * std::cos(a), 1.8 * std::sin(a)}, 1.0});
-  }
-  for (const auto search : {GlobalOptions::Search::Corners, GlobalOptions::Search::Intervals}) {
-    GlobalOptions options;
-    options.search = search;
-    options.landmarks_from_corners = 0;
-    const GlobalNetwork net(ring, {}, options);
-    ASSERT_EQ(net.uses_corner_graph(), search == GlobalOptions::Search::Corners);
-    const Vec2 s(-1.8, 0.0);
-    const Vec2 t(1.8, 0.0);
-    const PlanResult here = net.query(s, t);
-    const double rho = 0.9 * std::sqrt(3.0) - std::sqrt(0.19);
-    const Vec2 c150(-rho * std::sqrt(3.0) / 2.0, rho / 2.0);
-    EXPECT_NEAR(here.length, 2.0 * (s - c150).norm() + 2.0 * rho, 1e-12);
-    for (const bool prepared : {false, true}) {
-      PlanResult there;
-      std::thread worker([&] {
-        if (prepared) net.prepare_thread();
-        there = net.query(s, t);
-      });
-      worker.join();
-      EXPECT_EQ(there.length, here.length) << "prepared " << prepared;
-      EXPECT_EQ(there.sequence, here.sequence);
-      ASSERT_EQ(there.waypoints.size(), here.waypoints.size());
-      for (std::size_t i = 0; i < here.waypoints.size(); ++i) EXPECT_EQ(there.waypoints[i], here.waypoints[i]);
-    }
-  }
 }
 
 TEST(GlobalPlanner, RegisteredByName) {

@@ -160,7 +160,8 @@ TEST(GlobalProperty, EndpointsInCapsAndOnMeshPortalsMatchVisibility) {
         GlobalOptions intervals;
         intervals.search = GlobalOptions::Search::Intervals;
         const GlobalNetwork net(sc, intervals);
-        const geometry::NavigationMesh& mesh = net.mesh();
+        RC_ASSERT(net.mesh() != nullptr);
+        const geometry::NavigationMesh& mesh = *net.mesh();
         if (mesh.portals.empty()) return;
         auto pick = [&]() -> Vec2 {
           if (*uniform_in(0, 2) == 0) {

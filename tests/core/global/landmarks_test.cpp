@@ -1,4 +1,4 @@
-#include "cellfly/core/global/landmarks.hpp"
+#include "global/landmarks.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>

@@ -123,7 +123,11 @@ struct TrajectoryCheck {
 
 /// Checks a trajectory against a scenario's coverage. Throws std::invalid_argument on a
 /// malformed trajectory (fewer than two waypoints, a non-finite value, a station index out of
-/// range, times of the wrong count or decreasing).
+/// range, times of the wrong count or decreasing). The optimum is network.network()'s query
+/// with `workspace` (made for that network; one per thread): for many checks on one network.
+TrajectoryCheck check_trajectory(const PreparedNetwork& network, core::global::QueryWorkspace& workspace,
+                                 const core::Scenario& scenario, const Trajectory& trajectory);
+/// The same with a query workspace made for this check.
 TrajectoryCheck check_trajectory(const PreparedNetwork& network, const core::Scenario& scenario,
                                  const Trajectory& trajectory);
 /// The same, preparing the network first.

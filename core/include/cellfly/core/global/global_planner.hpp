@@ -11,7 +11,7 @@ namespace cellfly::core::global {
 /// answers its one query; plan_queries preprocesses once for all its queries. One query is
 /// searched over the navigation mesh (the corner graph would not pay for its build); several
 /// get the automatic choice (GlobalOptions). For queries arriving one at a time, keep a
-/// GlobalNetwork.
+/// GlobalNetwork and a QueryWorkspace.
 class GlobalPlanner final : public Planner {
  public:
   GlobalPlanner() = default;
