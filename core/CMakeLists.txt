@@ -5,3 +5,7 @@ target_link_libraries(cellfly_core PUBLIC cellfly::geometry nlohmann_json::nlohm
 # PROJ: the geodetic projection and geodesics of lon/lat scenarios (core/src/geodetic).
 find_package(PROJ CONFIG REQUIRED)
 target_link_libraries(cellfly_core PRIVATE PROJ::proj)
+
+# zlib: gzip-compressed OpenCelliD exports (core/src/input/compressed_text_file.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(cellfly_core PRIVATE ZLIB::ZLIB)

@@ -26,6 +26,9 @@ target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # The geodetic tests check against PROJ's own geodesics (geodesic.h).
 find_package(PROJ CONFIG REQUIRED)
 target_link_libraries(test_core PRIVATE PROJ::proj)
+# The OpenCelliD tests write their gzip files with zlib.
+find_package(ZLIB REQUIRED)
+target_link_libraries(test_core PRIVATE ZLIB::ZLIB)
 cellfly_test_suite(verify cellfly::verify)
 if(CELLFLY_BUILD_CLI)
   cellfly_test_suite(cli cellfly::core)
