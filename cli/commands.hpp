@@ -15,5 +15,6 @@ void add_generate_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_methods_command(CLI::App& app);
 void add_link_command(CLI::App& app);
+void add_import_command(CLI::App& app);
 
 }  // namespace cellfly::cli

@@ -9,6 +9,8 @@
 #include "cellfly/core/generators/instance_generator.hpp"
 #include "cellfly/core/generators/query_generator.hpp"
 #include "cellfly/core/generators/rng.hpp"
+#include "cellfly/core/geodetic/geodetic_projection.hpp"
+#include "cellfly/core/io/opencellid_csv.hpp"
 #include "cellfly/core/scenario_json.hpp"
 #include "cellfly/core/scenario_limits.hpp"
 #include "cli_support.hpp"
@@ -36,6 +38,9 @@ struct GenerateArgs {
   std::vector<double> band;
   std::string name;
   std::string out;
+  std::string format = "json";
+  std::vector<double> origin;
+  std::uint32_t sectors = 1;
 };
 
 void require(bool ok, const std::string& message) {
@@ -71,6 +76,47 @@ core::LayoutOptions layout_options(const GenerateArgs& a) {
   return o;
 }
 
+// The network as an OpenCelliD export centred at --origin (gzip when --out ends in .gz), and
+// its queries as --start/--goal options in lon/lat.
+void write_opencellid(const GenerateArgs& a, const core::Scenario& sc) {
+  require(a.origin.size() == 2, "--format opencellid needs --origin LON,LAT (where the network's centre is)");
+  const core::Vec2 origin(a.origin[0], a.origin[1]);
+  if (const std::string e = core::lonlat_error(origin); !e.empty()) throw UsageError("--origin: " + e);
+  require(a.sectors >= 1 && a.sectors <= 16, "--sectors must be 1 to 16");
+  // The layout's centre at the origin, so the network lies around it.
+  core::Scenario centred = sc;
+  core::Vec2 low = sc.stations.front().position;
+  core::Vec2 high = low;
+  for (const core::Station& s : sc.stations) {
+    low = low.cwiseMin(s.position);
+    high = high.cwiseMax(s.position);
+  }
+  const core::Vec2 middle = 0.5 * (low + high);
+  for (core::Station& s : centred.stations) s.position -= middle;
+  core::OpenCellidCsvOptions o;
+  o.origin = origin;
+  o.sectors = a.sectors;
+  std::string text = core::opencellid_csv(centred, o);
+  std::ostream& log = a.out == "-" ? std::cerr : std::cout;
+  if (a.out == "-") {
+    std::cout << text;
+  } else {
+    write_text(a.out, a.out.ends_with(".gz") ? core::gzip_compress(text) : text);
+  }
+  log << (a.out == "-" ? "generated " : "wrote " + a.out + ": ") << sc.stations.size() * a.sectors
+      << " OpenCelliD cells (" << sc.stations.size() << " sites of " << a.sectors << ")\n";
+  const core::GeodeticProjection projection(origin);
+  log << std::setprecision(9);
+  std::vector<core::Query> missions = sc.queries;
+  if (missions.empty()) missions.push_back({sc.start, sc.goal});
+  for (std::size_t i = 0; i < missions.size(); ++i) {
+    const core::Vec2 s = projection.to_lonlat(missions[i].start - middle);
+    const core::Vec2 g = projection.to_lonlat(missions[i].goal - middle);
+    log << (sc.queries.empty() ? "mission" : "query " + std::to_string(i)) << ": --start " << s.x() << "," << s.y()
+        << " --goal " << g.x() << "," << g.y() << "\n";
+  }
+}
+
 void run_generate(const GenerateArgs& a) {
   const core::LayoutOptions o = layout_options(a);
   require(a.queries <= core::kMaxQueries, "--queries must be at most 1,000,000");
@@ -82,6 +128,7 @@ void run_generate(const GenerateArgs& a) {
     sc.queries = a.band.empty() ? core::crossing_queries(sc, a.queries, query_seed)
                                 : core::mission_queries(sc, a.queries, a.band[0], a.band[1], query_seed);
   }
+  if (a.format == "opencellid") return write_opencellid(a, sc);
   const std::string text = core::scenario_to_json(sc) + "\n";
   std::ostream& log = a.out == "-" ? std::cerr : std::cout;
   if (a.out == "-") {
@@ -125,6 +172,14 @@ void add_generate_command(CLI::App& app) {
       ->expected(2);
   cmd->add_option("--name", args->name, "scenario name (default: LAYOUT-LL-seedS)");
   cmd->add_option("--out", args->out, "scenario file to write, or - for stdout")->required();
+  cmd->add_option("--format", args->format,
+                  "json (a scenario) or opencellid (an OpenCelliD cell export, gzip when --out ends in .gz; the "
+                  "queries are printed as --start/--goal in lon/lat)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"json", "opencellid"}));
+  cmd->add_option("--origin", args->origin, "opencellid: LON,LAT of the network's centre")->delimiter(',')->expected(2);
+  cmd->add_option("--sectors", args->sectors, "opencellid: cells per site, at the site's position")
+      ->capture_default_str();
   cmd->callback([args] { run_generate(*args); });
 }
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cellfly::cli::add_check_command(app);
   cellfly::cli::add_methods_command(app);
   cellfly::cli::add_link_command(app);
+  cellfly::cli::add_import_command(app);
   try {
     cellfly::cli::check_spelling(app, argc, argv);
     app.parse(argc, argv);

@@ -18,6 +18,7 @@
 #include "geodetic_summary.hpp"
 #include "geojson_output.hpp"
 #include "mission_override.hpp"
+#include "opencellid_options.hpp"
 #include "outage_flags.hpp"
 
 namespace cellfly::cli {
@@ -26,6 +27,8 @@ namespace {
 
 struct PlanArgs {
   std::string scenario;
+  std::string opencellid;
+  OpenCellidOptionSet network;
   std::string queries;
   std::string json;
   std::string svg;
@@ -141,10 +144,26 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
   }
 }
 
+// The scenario file, or an OpenCelliD export read directly (its report on stderr).
+core::Scenario plan_network(const PlanArgs& a) {
+  if (a.opencellid.empty() == a.scenario.empty()) {
+    throw UsageError("give a scenario file or --opencellid FILE (one of them)");
+  }
+  if (a.scenario.empty()) {
+    if (a.queries.empty() && (a.mission.start.empty() || a.mission.goal.empty())) {
+      throw UsageError("--opencellid needs --start LON,LAT and --goal LON,LAT (or --queries FILE)");
+    }
+    core::Scenario sc = read_opencellid_scenario(a.opencellid, a.network, a.input.strict, std::cerr);
+    if (a.input.margin_db) core::set_link_margin(sc, *a.input.margin_db, a.opencellid);
+    return sc;
+  }
+  return read_scenario(a.scenario, a.input);
+}
+
 void run_plan(PlanArgs& a) {
   a.geojson.check_stdout(a.json);
   if (a.mission.given() && !a.queries.empty()) throw UsageError("--start/--goal and --queries exclude each other");
-  core::Scenario sc = read_scenario(a.scenario, a.input);
+  core::Scenario sc = plan_network(a);
   a.outage.apply(sc, a.plan);
   // A mission on the command line replaces the file's start, goal and queries.
   if (a.mission.given()) {
@@ -179,7 +198,11 @@ void run_plan(PlanArgs& a) {
 void add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand("plan", "plan the minimum-time trajectory of a scenario");
-  cmd->add_option("scenario", args->scenario, "scenario JSON file")->required();
+  cmd->add_option("scenario", args->scenario, "scenario JSON file (or --opencellid FILE)");
+  cmd->add_option("--opencellid", args->opencellid,
+                  "plan on an OpenCelliD cell export (CSV or CSV.gz) read directly, as `cellfly import opencellid` "
+                  "reads it (the options of group OpenCelliD); needs --start and --goal in LON,LAT")
+      ->group("OpenCelliD");
   cmd->add_option("--queries", args->queries,
                   "plan every start/goal pair of this JSON file on the scenario's network instead of its own "
                   "start and goal: [{\"start\": [x, y], \"goal\": [x, y]}, ...]");
@@ -191,6 +214,7 @@ void add_plan_command(CLI::App& app) {
   args->plan.add_to(*cmd);
   args->input.add_to(*cmd);
   args->outage.add_to(*cmd);
+  args->network.add_to(*cmd, "OpenCelliD");
   cmd->callback([args] { run_plan(*args); });
 }
 
