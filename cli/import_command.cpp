@@ -49,11 +49,12 @@ void run_import(const ImportArgs& a) {
   const core::ImportCoverage coverage = a.network.coverage();
   const core::ImportMission mission{lonlat_option(a.start, "--start"), lonlat_option(a.goal, "--goal")};
   const core::CellNetwork network = core::read_opencellid(a.file, a.network.reader(a.strict));
+  const std::string name = a.name.empty() ? std::filesystem::path(a.file).stem().string() : a.name;
+  // The scenario as plan will load it: the link, the projection's reach and the mission checked
+  // before anything is printed (a failing run prints one line).
+  const core::Scenario sc = core::cell_network_scenario(network, coverage, mission, name, a.file);
   std::ostream& log = a.out == "-" ? std::cerr : std::cout;
   log << core::report_text(network.report);
-  const std::string name = a.name.empty() ? std::filesystem::path(a.file).stem().string() : a.name;
-  // The scenario as plan will load it: the link, the projection's reach and the mission checked.
-  const core::Scenario sc = core::cell_network_scenario(network, coverage, mission, name, a.file);
   const std::string description = "OpenCelliD cells of " + std::filesystem::path(a.file).filename().string() + ": " +
                                   std::to_string(network.report.kept) + " cells, " +
                                   std::to_string(sc.stations.size()) + " stations";

@@ -116,8 +116,10 @@ core::Scenario read_opencellid_scenario(const std::string& path, const OpenCelli
                                         std::ostream& report) {
   const core::ImportCoverage coverage = options.coverage();
   const core::CellNetwork network = core::read_opencellid(path, options.reader(strict));
+  core::Scenario sc =
+      core::cell_network_scenario(network, coverage, {}, std::filesystem::path(path).stem().string(), path);
   report << core::report_text(network.report);
-  return core::cell_network_scenario(network, coverage, {}, std::filesystem::path(path).stem().string(), path);
+  return sc;
 }
 
 }  // namespace cellfly::cli

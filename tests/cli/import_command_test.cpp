@@ -126,9 +126,9 @@ TEST(ImportCommand, BadOptionsAreExitTwo) {
   TempDir dir;
   const auto csv = dir.write("cells.csv", kHeader + kLine);
   const std::string base = "import opencellid '" + csv.string() + "' --out '" + (dir.path() / "n.json").string() + "' ";
-  for (const std::string& bad :
-       {"--radio LTE,WCDMA", "--mcc abc", "--bbox 0,1,2", "--bbox 0,10,1,5", "--merge-distance -1",
-        "--radius 500 --link uma-av", "--link foo", "--start 1", "--radius 500 --altitude 100"}) {
+  for (const std::string& bad : {"--radio LTE,WCDMA", "--mcc abc", "--bbox 0,1,2", "--bbox 0,10,1,5",
+                                 "--merge-distance -1", "--radius 500 --link uma-av", "--link foo", "--start 1",
+                                 "--radius 500 --altitude 100", "--link uma-av --altitude 10"}) {
     const CommandResult r = run_cellfly(base + bad);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << bad << ": " << r.out;
