@@ -49,24 +49,33 @@ CompressedTextFile::CompressedTextFile(const std::filesystem::path& path)
 
 CompressedTextFile::~CompressedTextFile() = default;
 
+namespace {
+
+// zlib's reason without the file name it puts in front.
+std::string gzip_reason(gzFile gz, const std::string& name) {
+  int code = 0;
+  const char* why = gzerror(gz, &code);
+  std::string text = why != nullptr ? why : "zlib error";
+  if (text.starts_with(name + ": ")) text.erase(0, name.size() + 2);
+  return text;
+}
+
+}  // namespace
+
 std::size_t CompressedTextFile::fill() {
   const std::size_t old = buffer_.size();
   buffer_.resize(old + kChunk);
   std::size_t got = 0;
   if (compressed_) {
     const int n = gzread(source_->gz, buffer_.data() + old, static_cast<unsigned>(kChunk));
-    if (n < 0) {
-      int code = 0;
-      const char* why = gzerror(source_->gz, &code);
-      throw ScenarioError(name_ + ": not a valid gzip stream (" + (why != nullptr ? why : "zlib error") + ")");
-    }
+    if (n < 0) throw ScenarioError(name_ + ": not a valid gzip stream (" + gzip_reason(source_->gz, name_) + ")");
     got = static_cast<std::size_t>(n);
     // gzread stops without an error at a cut-off stream; gzerror then says so.
     if (n == 0) {
       int code = 0;
-      const char* why = gzerror(source_->gz, &code);
+      (void)gzerror(source_->gz, &code);
       if (code != Z_OK && code != Z_STREAM_END) {
-        throw ScenarioError(name_ + ": not a valid gzip stream (" + (why != nullptr ? why : "zlib error") + ")");
+        throw ScenarioError(name_ + ": not a valid gzip stream (" + gzip_reason(source_->gz, name_) + ")");
       }
     }
   } else {

@@ -121,7 +121,7 @@ TEST(OpenCellid, TruncatedGzipIsAnError) {
     (void)read_opencellid(cut);
     FAIL() << "no error";
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("cut.gz: not a valid gzip stream"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()), cut.string() + ": not a valid gzip stream (unexpected end of file)");
   }
 }
 
