@@ -52,4 +52,11 @@ bool meets_limits(const OutageReport& r, double slack_s) {
   return r.max_duration <= max_s + slack_s && r.total_duration <= total_s + slack_s;
 }
 
+std::vector<bool> pieces_within_max(const OutageReport& r, double slack_s) {
+  const double max_s = r.max_limit_s.value_or(r.total_limit_s.value_or(0.0));
+  std::vector<bool> within;
+  for (const OutagePiece& p : r.pieces) within.push_back(p.duration <= max_s + slack_s);
+  return within;
+}
+
 }  // namespace cellfly::core

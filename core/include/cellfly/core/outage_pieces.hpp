@@ -23,4 +23,8 @@ OutageReport outage_report(const std::vector<Disk>& disks, const std::vector<Vec
 /// approximate to rounding).
 bool meets_limits(const OutageReport& report, double slack_s = 1e-9);
 
+/// Per piece: whether it lasts at most the largest any one piece may (the max limit, else the
+/// total, else zero), to `slack_s` seconds (the same check).
+std::vector<bool> pieces_within_max(const OutageReport& report, double slack_s = 1e-9);
+
 }  // namespace cellfly::core
