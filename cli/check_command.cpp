@@ -11,6 +11,7 @@
 #include "cellfly/core/io/diagnosis_output.hpp"
 #include "cellfly/core/io/plan_json.hpp"
 #include "cellfly/core/io/plan_svg.hpp"
+#include "cellfly/core/outage_pieces.hpp"
 #include "cellfly/core/scenario_json.hpp"
 #include "cellfly/verify/check_json.hpp"
 #include "cellfly/core/scenario_links.hpp"
@@ -150,6 +151,7 @@ void run_check(const CheckArgs& a) {
          {"outages", "outage_max_duration", "outage_total_duration", "outage_limits", "outage_limits_met"}) {
       doc[key] = o[key];
     }
+    doc["outage_pieces_within_max"] = core::pieces_within_max(*outages.outage);
   }
   if (!a.json.empty()) write_json(a.json, doc);
 }
