@@ -12,7 +12,7 @@ namespace cellfly::cli {
 
 /// --max-outage SECONDS and --total-outage SECONDS of `cellfly plan`: they override the
 /// scenario's "outage" limits. Limits from either select --method outage when no method is
-/// named.
+/// named; the paper method honours them too (its iteration with outage legs).
 class OutageFlags {
  public:
   void add_to(CLI::App& cmd);

@@ -78,9 +78,11 @@ TEST(OutageCli, BadDurationsExitTwoWithOneLine) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << flag << ": " << r.err;
     EXPECT_NE(r.err.find("must be a number of seconds >= 0"), std::string::npos) << r.err;
   }
-  const CommandResult other = run_cellfly("plan '" + sc.string() + "' --method paper --max-outage 3");
+  const CommandResult other = run_cellfly("plan '" + sc.string() + "' --method visibility --max-outage 3");
   EXPECT_EQ(other.exit_code, 2);
-  EXPECT_NE(other.err.find("--max-outage needs --method outage"), std::string::npos) << other.err;
+  EXPECT_EQ(std::count(other.err.begin(), other.err.end(), '\n'), 1) << other.err;
+  EXPECT_NE(other.err.find("--max-outage needs --method outage or paper, got --method visibility"), std::string::npos)
+      << other.err;
   for (const std::string& outage :
        {R"({"max_duration_s": -2})", R"({"max_duration_s": "5"})", R"({"max_s": 5})", R"([5])"}) {
     const auto bad = dir.write("bad.json", bridge_scenario(outage));

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "cellfly/core/outage/outage_planner.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
 #include "cellfly/core/path_result.hpp"
 #include "cellfly/core/sequence_exact/dual_bound.hpp"
@@ -184,6 +185,9 @@ SequenceVerification verify_sequence(const SequenceProblem& problem, const std::
 VerificationReport verify_scenario(const core::Scenario& scenario, const core::paper::SequenceSearchOptions& search,
                                    const VerifyOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (scenario.outage.any() && !core::outage::outage_lengths(scenario).zero()) {
+    throw std::invalid_argument("verify_scenario: the scenario has outage limits; verify_outage_plan verifies them");
+  }
   VerificationReport report;
   core::paper::PaperPlanner planner(search);
   report.plan = planner.plan(scenario);

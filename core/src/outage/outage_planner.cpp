@@ -35,6 +35,27 @@ std::vector<Vec2> without_repeats(const std::vector<Vec2>& points) {
 
 }  // namespace
 
+PlanResult outage_plan_result(const Scenario& scenario, const std::vector<int>& sequence, const std::vector<Vec2>& x,
+                              const std::string& method) {
+  PlanResult result;
+  result.method = method;
+  result.status = PlanStatus::Planned;
+  result.sequence = sequence;
+  result.waypoints = without_repeats(x);
+  result.length = polyline_length(result.waypoints);
+  result.time = result.length / scenario.uav.speed;
+  // One handover per change of station, at the point u_k where the UAV leaves the station it
+  // was served by; its kind from the path's turn there (Proposition 1's test).
+  for (std::size_t k = 1; k < sequence.size(); ++k) {
+    const Vec2& before = x[2 * k - 2];
+    const Vec2& after = x[2 * k - 1] == x[2 * k] ? x[2 * k + 1] : x[2 * k];
+    const HandoverKind kind = classify_handovers({before, x[2 * k - 1], after}).front();
+    result.handovers.push_back({x[2 * k - 1], sequence[k - 1], sequence[k], kind});
+  }
+  result.outage = outage_report(scenario.disks(), result.waypoints, scenario.uav.speed, scenario.outage);
+  return result;
+}
+
 PlanResult OutagePlanner::plan(const Scenario& scenario) {
   const auto t0 = std::chrono::steady_clock::now();
   const geometry::DiskIndex index(scenario.disks());
@@ -50,29 +71,13 @@ PlanResult OutagePlanner::plan(const Scenario& scenario) {
     if (!found.found) {
       result = infeasible_result(PlanStatus::Disconnected, name());
     } else {
-      result.method = name();
-      result.status = PlanStatus::Planned;
-      result.sequence = found.sequence;
-      result.waypoints = without_repeats(found.best.points);
-      result.length = polyline_length(result.waypoints);
-      result.time = result.length / scenario.uav.speed;
-      // One handover per change of station, at the point u_k where the UAV leaves the station
-      // it was served by; its kind from the path's turn there (Proposition 1's test).
-      const std::vector<Vec2>& x = found.best.points;
-      for (std::size_t k = 1; k < found.sequence.size(); ++k) {
-        const Vec2& before = x[2 * k - 2];
-        const Vec2& after = x[2 * k - 1] == x[2 * k] ? x[2 * k + 1] : x[2 * k];
-        const HandoverKind kind = classify_handovers({before, x[2 * k - 1], after}).front();
-        result.handovers.push_back({x[2 * k - 1], found.sequence[k - 1], found.sequence[k], kind});
-      }
+      result = outage_plan_result(scenario, found.sequence, found.best.points, name());
       result.stats.sequences_evaluated = found.evaluated;
       result.stats.sequences_pruned = found.pruned;
       result.stats.converged = found.best.certified;
     }
   }
-  if (result.feasible()) {
-    result.outage = outage_report(scenario.disks(), result.waypoints, scenario.uav.speed, scenario.outage);
-  } else {
+  if (!result.feasible()) {
     result.outage = OutageReport{{}, 0.0, 0.0, scenario.outage.max_duration_s, scenario.outage.total_duration_s};
   }
   result.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

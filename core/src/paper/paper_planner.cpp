@@ -2,7 +2,10 @@
 
 #include <chrono>
 
+#include "cellfly/core/outage/outage_planner.hpp"
+#include "cellfly/core/outage_pieces.hpp"
 #include "cellfly/core/path_result.hpp"
+#include "paper_outage_plan.hpp"
 
 namespace cellfly::core::paper {
 
@@ -26,6 +29,12 @@ Scenario in_local_frame(const Scenario& sc) {
 
 PlanResult PaperPlanner::plan(const Scenario& scenario) {
   const auto t0 = std::chrono::steady_clock::now();
+  last_search_ = {};
+  if (scenario.outage.any() && !outage::outage_lengths(scenario).zero()) {
+    PlanResult result = plan_paper_with_outage(scenario, options_);
+    result.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  }
   const Scenario local = in_local_frame(scenario);
   const AssociationGraph graph(local);
   const PlanStatus status = graph.feasibility();
@@ -43,6 +52,11 @@ PlanResult PaperPlanner::plan(const Scenario& scenario) {
     result.stats.total_iterations = last_search_.total_iterations;
     result.stats.sequences_evaluated = static_cast<long>(last_search_.evaluated.size());
     result.stats.sequences_pruned = last_search_.pruned;
+  }
+  if (scenario.outage.any()) {  // limits of zero: today's answer, with its (empty) outage report
+    result.outage = result.feasible()
+                        ? outage_report(scenario.disks(), result.waypoints, scenario.uav.speed, scenario.outage)
+                        : OutageReport{{}, 0.0, 0.0, scenario.outage.max_duration_s, scenario.outage.total_duration_s};
   }
   result.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
