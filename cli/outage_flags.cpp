@@ -52,9 +52,9 @@ core::PlanResult outage_check(const core::Scenario& scenario, const std::vector<
 void OutageFlags::apply(core::Scenario& scenario, PlanOptionSet& plan) const {
   const bool flags_given = apply_limits(scenario);
   if (method_ != nullptr && method_->count() > 0) {
-    if (flags_given && plan.method != "outage") {
+    if (flags_given && plan.method != "outage" && plan.method != "outage-dp") {
       throw UsageError((max_ != nullptr && max_->count() > 0 ? "--max-outage" : "--total-outage") +
-                       std::string(" needs --method outage, got --method ") + plan.method);
+                       std::string(" needs --method outage or outage-dp, got --method ") + plan.method);
     }
     return;
   }

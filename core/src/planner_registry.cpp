@@ -5,6 +5,7 @@
 #include "cellfly/core/baselines/baseline_methods.hpp"
 #include "cellfly/core/global/global_method.hpp"
 #include "cellfly/core/outage/outage_method.hpp"
+#include "cellfly/core/outage_dp/outage_dp_method.hpp"
 #include "cellfly/core/paper/paper_method.hpp"
 #include "cellfly/core/text/nearest_name.hpp"
 #include "cellfly/core/visibility/visibility_method.hpp"
@@ -41,8 +42,9 @@ std::vector<ParameterSpec> collect_parameters(const std::vector<MethodDescriptio
 // The one registration of each method.
 const std::vector<MethodDescription>& method_descriptions() {
   static const std::vector<MethodDescription> methods = {
-      paper::paper_method(),       visibility::visibility_method(), baselines::method1_method(),
-      baselines::method2_method(), global::global_method(),         outage::outage_method(),
+      paper::paper_method(),         visibility::visibility_method(), baselines::method1_method(),
+      baselines::method2_method(),   global::global_method(),         outage::outage_method(),
+      outage_dp::outage_dp_method(),
   };
   return methods;
 }

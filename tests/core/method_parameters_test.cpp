@@ -60,9 +60,9 @@ TEST(MethodTable, EveryMethodHasAUniqueNameAndValidDefaults) {
     }
   }
   for (const ParameterSpec& p : all_parameters()) EXPECT_TRUE(flags.insert(p.cli_flag()).second) << p.cli_flag();
-  EXPECT_EQ(
-      error_of([] { (void)method_description("papr"); }),
-      "unknown method \"papr\" (did you mean \"paper\"?) (known: paper, visibility, method1, method2, global, outage)");
+  EXPECT_EQ(error_of([] { (void)method_description("papr"); }),
+            "unknown method \"papr\" (did you mean \"paper\"?) (known: paper, visibility, method1, method2, global, "
+            "outage, outage-dp)");
 }
 
 TEST(MethodTable, FlagsFollowTheNamesUnlessGiven) {
