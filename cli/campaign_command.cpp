@@ -11,6 +11,7 @@
 #include "cellfly/verify/campaign/campaign_runner.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "outage_flags.hpp"
 
 namespace cellfly::cli {
 
@@ -66,6 +67,7 @@ struct CampaignArgs {
   bool resume = false;
   bool no_progress = false;
   std::string out;
+  OutageFlags outage;  ///< --max-outage, --total-outage: the limits of every instance
   // Which options were given (CLI11 fills these after parsing).
   CLI::Option* o_instances = nullptr;
   CLI::Option* o_stations = nullptr;
@@ -146,6 +148,9 @@ void run_campaign_command(const CampaignArgs& a) {
   if (a.o_seed->count()) config.seed = a.seed;
   if (a.o_methods->count()) config.methods = a.methods;
   if (a.o_shard->count()) shard = verify::parse_shard(a.shard);
+  core::Scenario limits;
+  limits.outage = config.outage;
+  if (a.outage.apply_limits(limits)) config.outage = limits.outage;
   verify::validate(config);
   const core::MethodParameters method_options = config.method_options;
   const verify::MethodRunners runners = verify::MethodRunners::standard(method_options);
@@ -233,6 +238,7 @@ void add_campaign_command(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "continue the campaign in DIR, skipping completed (instance, method) pairs");
   cmd->add_flag("--no-progress", args->no_progress, "no progress display");
   cmd->add_option("--out", args->out, "output folder (campaign.json, results.csv, summary.json)");
+  args->outage.add_to(*cmd);
 
   CLI::App* m = cmd->add_subcommand("merge", "combine shard folders into one result, as an unsharded run");
   m->add_option("shards", merge->shards, "shard folders")->required()->check(CLI::ExistingDirectory);

@@ -39,6 +39,10 @@ py::dict row_dict(const verify::CampaignRow& r) {
   d["certified_gap"] = optional(r.certified_gap);
   d["iterations"] = r.iterations;
   d["sequences"] = r.sequences;
+  d["outage_max_limit_s"] = optional(r.outage_max_limit_s);
+  d["outage_total_limit_s"] = optional(r.outage_total_limit_s);
+  d["outage_max_s"] = optional(r.outage_max_s);
+  d["outage_total_s"] = optional(r.outage_total_s);
   d["time_s"] = r.time_s;
   return d;
 }

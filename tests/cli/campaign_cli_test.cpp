@@ -63,7 +63,9 @@ TEST_F(CampaignCommand, WritesTheFilesWithAHeader) {
   EXPECT_NE(r.output.find("cellfly: created folder " + (root_ / "a").string() + "\n"), std::string::npos) << r.output;
   const auto rows = rows_without_time(root_ / "a");
   ASSERT_EQ(rows.size(), 7u);  // the column line and 6 rows
-  EXPECT_EQ(rows[0], "instance,seed,L,layout,method,status,feasible,length,gap,certified_gap,iterations,sequences");
+  EXPECT_EQ(rows[0],
+            "instance,seed,L,layout,method,status,feasible,length,gap,certified_gap,iterations,sequences,"
+            "outage_max_limit_s,outage_total_limit_s,outage_max_s,outage_total_s");
   std::ifstream in(root_ / "a" / "results.csv");
   std::string first;
   std::getline(in, first);
@@ -150,6 +152,72 @@ TEST_F(CampaignCommand, ConfigFileAndOptionsOverridingIt) {
   const auto doc = nlohmann::json::parse(stored);
   EXPECT_EQ(doc["seed"], 3);
   EXPECT_EQ(doc["layout"]["radius"], 450.0);
+}
+
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream s(line);
+  std::string field;
+  while (std::getline(s, field, ',')) f.push_back(field);
+  if (!line.empty() && line.back() == ',') f.emplace_back();
+  return f;
+}
+
+// Outage limits from the config file, and --max-outage overriding its maximum: every row
+// records the limits; the outage methods' rows their outage totals, within the limits; the
+// grid baseline is never shorter than the exact outage method and is measured against it.
+TEST_F(CampaignCommand, OutageLimitsReachEveryRow) {
+  {
+    std::ofstream cfg(root_ / "o.json");
+    cfg << R"({"instances": 2, "stations": [16], "seed": 5, "methods": ["global", "outage", "outage-dp"],
+               "method_options": {"grid": 100}, "outage": {"max_duration_s": 2, "total_duration_s": 12}})";
+  }
+  const auto r = run_command(kExe + " campaign --no-progress --config " + quoted((root_ / "o.json").string()) +
+                             " --max-outage 6 --out " + out("o"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(root_ / "o" / "results.csv");
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != '#' && line.rfind("instance,", 0) != 0) rows.push_back(csv_fields(line));
+  }
+  ASSERT_EQ(rows.size(), 6u);
+  int feasible_outage = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i];
+    ASSERT_EQ(f.size(), 17u) << line;
+    EXPECT_EQ(f[4], (std::vector<std::string>{"global", "outage", "outage-dp"})[i % 3]);
+    EXPECT_EQ(f[12], "6") << "the flag overrides the config's maximum";
+    EXPECT_EQ(f[13], "12");
+    if (f[4] == "global") {
+      EXPECT_TRUE(f[14].empty() && f[15].empty()) << "a coverage-only method reports no outage";
+      continue;
+    }
+    if (f[6] != "1") continue;
+    EXPECT_LE(std::stod(f[14]), 6.0 + 1e-9);
+    EXPECT_LE(std::stod(f[15]), 12.0 + 1e-9);
+    EXPECT_LE(std::stod(f[14]), std::stod(f[15]) + 1e-12);
+    if (f[4] == "outage") {
+      ++feasible_outage;
+      EXPECT_EQ(f[8], "0") << "the exact outage row is its own reference";
+      if (rows[i - 1][6] == "1") {
+        EXPECT_LE(std::stod(f[7]), std::stod(rows[i - 1][7]) * (1.0 + 1e-9)) << "no longer than coverage only";
+      }
+    } else {
+      ASSERT_EQ(rows[i - 1][6], "1") << "the DP finds a path only where the exact method does";
+      EXPECT_GE(std::stod(f[7]), std::stod(rows[i - 1][7]) * (1.0 - 1e-9));
+      EXPECT_GE(std::stod(f[8]), -1e-9);
+    }
+  }
+  EXPECT_GE(feasible_outage, 1);
+  std::ifstream stored(root_ / "o" / "campaign.json");
+  const auto doc = nlohmann::json::parse(stored);
+  EXPECT_EQ(doc["outage"]["max_duration_s"], 6.0);
+  EXPECT_EQ(doc["outage"]["total_duration_s"], 12.0);
+  const auto bad = campaign("--max-outage -3 --out " + out("b"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--max-outage must be a number of seconds >= 0"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(root_ / "b"));
 }
 
 // Ctrl-C: the run stops, keeps its rows (the first instances, in order, with one thread) and

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "cellfly/core/generators/rng.hpp"
 #include "cellfly/verify/campaign/campaign_config.hpp"
 
@@ -116,6 +118,34 @@ TEST(CampaignConfigJson, DefaultsForMissingKeysAndErrorsForBadOnes) {
     EXPECT_NE(std::string(e.what()).find("my.json"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("raduis"), std::string::npos);
   }
+}
+
+// "outage": the limits of every instance, stored only when given, checked like the scenario's.
+TEST(CampaignConfigJson, OutageLimits) {
+  const CampaignConfig c = campaign_config_from_json({{"outage", {{"max_duration_s", 5.0}}}}, "t");
+  EXPECT_EQ(c.outage.max_duration_s, 5.0);
+  EXPECT_FALSE(c.outage.total_duration_s.has_value());
+  EXPECT_EQ(to_json(c)["outage"], nlohmann::json({{"max_duration_s", 5.0}}));
+  EXPECT_EQ(to_json(campaign_config_from_json(to_json(c), "t")), to_json(c));
+  EXPECT_FALSE(to_json(CampaignConfig{}).contains("outage"));
+  const core::Scenario sc = make_instance_scenario(c, campaign_instance(c, 0));
+  EXPECT_EQ(sc.outage.max_duration_s, 5.0);
+  const CampaignConfig both =
+      campaign_config_from_json({{"outage", {{"max_duration_s", 0.0}, {"total_duration_s", 12}}}}, "t");
+  EXPECT_EQ(both.outage.total_duration_s, 12.0);
+  for (const nlohmann::json& bad : {nlohmann::json({{"max_duration_s", -1.0}}), nlohmann::json({{"max_s", 1.0}}),
+                                    nlohmann::json({{"total_duration_s", "5"}}), nlohmann::json::array({5})}) {
+    try {
+      (void)campaign_config_from_json({{"outage", bad}}, "my.json");
+      ADD_FAILURE() << bad.dump();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("outage"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("my.json"), std::string::npos) << e.what();
+    }
+  }
+  CampaignConfig nan_limit;
+  nan_limit.outage.max_duration_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(validate(nan_limit), std::invalid_argument);
 }
 
 // The same unknown-key message as the scenario reader's (core::unknown_keys), as an error.

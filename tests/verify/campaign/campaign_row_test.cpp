@@ -34,7 +34,7 @@ TEST(CampaignRow, CsvLineRoundTripsExactly) {
   const std::string line = to_csv_line(r);
   EXPECT_EQ(line,
             "17,18446744073709551615,10,uniform,paper,planned,1,1673.7152558454486,0.3333333333333333,2.5e-13,3,2,"
-            "0.30000000000000004");
+            ",,,,0.30000000000000004");
   const CampaignRow back = parse_csv_line(line);
   EXPECT_TRUE(back.same_result(r));
   EXPECT_EQ(back.gap, r.gap);
@@ -47,11 +47,51 @@ TEST(CampaignRow, EmptyFieldsForMissingValues) {
   r.feasible.reset();
   r.status = "limit";
   const std::string line = to_csv_line(r);
-  EXPECT_EQ(line, "2,1002,10,uniform,global,limit,,,,,3,2,0.25");
+  EXPECT_EQ(line, "2,1002,10,uniform,global,limit,,,,,3,2,,,,,0.25");
   const CampaignRow back = parse_csv_line(line);
   EXPECT_FALSE(back.feasible.has_value());
   EXPECT_FALSE(back.length.has_value());
   EXPECT_TRUE(back.same_result(r));
+}
+
+// The outage columns: the campaign's limits and the path's outage totals.
+TEST(CampaignRow, OutageColumnsRoundTrip) {
+  CampaignRow r = row(4, "outage", 3708.25);
+  r.outage_max_limit_s = 5.0;
+  r.outage_max_s = 5.0;
+  r.outage_total_s = 14.5;
+  const std::string line = to_csv_line(r);
+  EXPECT_EQ(line, "4,1004,10,uniform,outage,planned,1,3708.25,,,3,2,5,,5,14.5,0.25");
+  const CampaignRow back = parse_csv_line(line);
+  EXPECT_TRUE(back.same_result(r));
+  EXPECT_EQ(back.outage_max_limit_s, 5.0);
+  EXPECT_FALSE(back.outage_total_limit_s.has_value());
+  EXPECT_EQ(back.outage_total_s, 14.5);
+  CampaignRow other = back;
+  other.outage_total_s = 14.0;
+  EXPECT_FALSE(other.same_result(r));
+  // A line of a results file written before these columns: read, without outage fields.
+  const CampaignRow old = parse_csv_line("2,1002,10,uniform,paper,planned,1,5,,,3,2,0.25");
+  EXPECT_EQ(old.length, 5.0);
+  EXPECT_EQ(old.time_s, 0.25);
+  EXPECT_FALSE(old.outage_max_limit_s.has_value());
+}
+
+// Under outage limits the outage methods are measured against the exact outage optimum, the
+// others against the coverage-only optimum.
+TEST(CampaignRow, OutageRowsGapToTheExactOutageLength) {
+  std::vector<CampaignRow> rows = {row(0, "global", 4000.0), row(0, "outage", 3600.0), row(0, "outage-dp", 3780.0),
+                                   row(0, "paper", 4100.0)};
+  for (CampaignRow& r : rows) r.outage_max_limit_s = 5.0;
+  fill_gaps(rows);
+  EXPECT_DOUBLE_EQ(*rows[0].gap, 0.0);
+  EXPECT_DOUBLE_EQ(*rows[1].gap, 0.0);
+  EXPECT_DOUBLE_EQ(*rows[2].gap, 180.0 / 3600.0);
+  EXPECT_DOUBLE_EQ(*rows[3].gap, 100.0 / 4000.0);
+  // Without limits the outage method plans with zero tolerance: the coverage reference.
+  for (CampaignRow& r : rows) r.outage_max_limit_s.reset();
+  fill_gaps(rows);
+  EXPECT_DOUBLE_EQ(*rows[1].gap, -400.0 / 4000.0);
 }
 
 TEST(CampaignRow, MalformedLinesAreRejected) {

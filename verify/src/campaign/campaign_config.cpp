@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <utility>
 #include <variant>
 
 #include "cellfly/core/generators/rng.hpp"
@@ -44,6 +45,7 @@ core::Scenario make_instance_scenario(const CampaignConfig& c, const CampaignIns
   layout.stations = inst.stations;
   core::Scenario sc = core::generate_instance(layout, inst.seed);
   sc.name = "campaign-" + std::to_string(inst.index) + "-" + sc.name;
+  sc.outage = c.outage;
   return sc;
 }
 
@@ -70,6 +72,12 @@ void validate(const CampaignConfig& c) {
   positive(g.width, "width");
   positive(g.height, "height");
   positive(g.isd, "isd");
+  for (const auto& [limit, what] : {std::pair{c.outage.max_duration_s, "max_duration_s"},
+                                    std::pair{c.outage.total_duration_s, "total_duration_s"}}) {
+    if (limit && !(*limit >= 0.0 && std::isfinite(*limit))) {
+      throw std::invalid_argument(std::string("campaign: outage.") + what + " must be a number >= 0 seconds");
+    }
+  }
   if (!(g.jitter >= 0.0)) throw std::invalid_argument("campaign: layout jitter must be non-negative");
   if (!(g.hole_probability >= 0.0 && g.hole_probability < 1.0)) {
     throw std::invalid_argument("campaign: layout hole_probability must be in [0, 1)");
@@ -113,7 +121,7 @@ core::ParameterValue parameter_value(const std::string& name, const json& v) {
 
 json to_json(const CampaignConfig& c) {
   const core::LayoutOptions& g = c.layout;
-  return {
+  json doc = {
       {"instances", c.instances},
       {"stations", c.stations},
       {"seed", c.seed},
@@ -128,6 +136,14 @@ json to_json(const CampaignConfig& c) {
         {"hole_probability", g.hole_probability}}},
       {"method_options", method_options_to_json(c.method_options)},
   };
+  // Only when given, so that the stored config of a campaign without limits is unchanged.
+  if (c.outage.any()) {
+    json o = json::object();
+    if (c.outage.max_duration_s) o["max_duration_s"] = *c.outage.max_duration_s;
+    if (c.outage.total_duration_s) o["total_duration_s"] = *c.outage.total_duration_s;
+    doc["outage"] = o;
+  }
+  return doc;
 }
 
 namespace {
@@ -175,8 +191,8 @@ class Reader {
 CampaignConfig campaign_config_from_json(const json& doc, const std::string& source) {
   const Reader r(source);
   // shard, version and merged_from are what cellfly adds to a stored campaign.json: ignored.
-  static constexpr std::array kCampaignKeys{"instances"sv,      "stations"sv, "seed"sv,    "methods"sv,    "layout"sv,
-                                            "method_options"sv, "shard"sv,    "version"sv, "merged_from"sv};
+  static constexpr std::array kCampaignKeys{"instances"sv,      "stations"sv, "seed"sv,  "methods"sv, "layout"sv,
+                                            "method_options"sv, "outage"sv,   "shard"sv, "version"sv, "merged_from"sv};
   r.only(doc, "", kCampaignKeys);
   CampaignConfig c;
   r.unsigned_number(doc, "instances", c.instances);
@@ -228,6 +244,20 @@ CampaignConfig campaign_config_from_json(const json& doc, const std::string& sou
       } catch (const std::invalid_argument& e) {
         r.fail(std::string("method_options: ") + e.what());
       }
+    }
+  }
+  if (doc.contains("outage")) {
+    const json& o = doc["outage"];
+    static constexpr std::array kOutageKeys{"max_duration_s"sv, "total_duration_s"sv};
+    r.only(o, "outage", kOutageKeys);
+    for (const auto& [key, field] : {std::pair{"max_duration_s", &c.outage.max_duration_s},
+                                     std::pair{"total_duration_s", &c.outage.total_duration_s}}) {
+      if (!o.contains(key)) continue;
+      const double seconds = o[key].is_number() ? o[key].get<double>() : -1.0;
+      if (!(seconds >= 0.0) || !std::isfinite(seconds)) {
+        r.fail(std::string("\"outage.") + key + "\" must be a number >= 0 seconds");
+      }
+      *field = seconds;
     }
   }
   try {

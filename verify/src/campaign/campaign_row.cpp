@@ -13,7 +13,8 @@ namespace cellfly::verify {
 
 namespace {
 
-constexpr std::size_t kColumns = 13;
+constexpr std::size_t kColumnsWithoutOutage = 13;
+constexpr std::size_t kColumns = 17;
 
 std::string shortest(double v) {
   char buf[32];
@@ -62,13 +63,22 @@ std::optional<double> parse_optional(const std::string& s, const char* what) {
 
 bool CampaignRow::same_result(const CampaignRow& o) const {
   return std::tie(instance, seed, stations, layout, method, status, feasible, length, certified_gap, iterations,
-                  sequences) == std::tie(o.instance, o.seed, o.stations, o.layout, o.method, o.status, o.feasible,
-                                         o.length, o.certified_gap, o.iterations, o.sequences);
+                  sequences, outage_max_limit_s, outage_total_limit_s, outage_max_s, outage_total_s) ==
+         std::tie(o.instance, o.seed, o.stations, o.layout, o.method, o.status, o.feasible, o.length, o.certified_gap,
+                  o.iterations, o.sequences, o.outage_max_limit_s, o.outage_total_limit_s, o.outage_max_s,
+                  o.outage_total_s);
+}
+
+const std::string& campaign_csv_columns_without_outage() {
+  static const std::string columns =
+      "instance,seed,L,layout,method,status,feasible,length,gap,certified_gap,iterations,sequences,time_s";
+  return columns;
 }
 
 const std::string& campaign_csv_columns() {
   static const std::string columns =
-      "instance,seed,L,layout,method,status,feasible,length,gap,certified_gap,iterations,sequences,time_s";
+      "instance,seed,L,layout,method,status,feasible,length,gap,certified_gap,iterations,sequences,"
+      "outage_max_limit_s,outage_total_limit_s,outage_max_s,outage_total_s,time_s";
   return columns;
 }
 
@@ -77,13 +87,14 @@ std::string to_csv_line(const CampaignRow& r) {
   os << r.instance << ',' << r.seed << ',' << r.stations << ',' << r.layout << ',' << r.method << ',' << r.status << ','
      << (r.feasible ? (*r.feasible ? "1" : "0") : "") << ',' << optional_number(r.length) << ','
      << optional_number(r.gap) << ',' << optional_number(r.certified_gap) << ',' << r.iterations << ',' << r.sequences
-     << ',' << shortest(r.time_s);
+     << ',' << optional_number(r.outage_max_limit_s) << ',' << optional_number(r.outage_total_limit_s) << ','
+     << optional_number(r.outage_max_s) << ',' << optional_number(r.outage_total_s) << ',' << shortest(r.time_s);
   return os.str();
 }
 
 CampaignRow parse_csv_line(const std::string& line) {
   const std::vector<std::string> f = split(line);
-  if (f.size() != kColumns) {
+  if (f.size() != kColumns && f.size() != kColumnsWithoutOutage) {
     throw std::invalid_argument("expected " + std::to_string(kColumns) + " fields, found " + std::to_string(f.size()));
   }
   CampaignRow r;
@@ -105,7 +116,13 @@ CampaignRow parse_csv_line(const std::string& line) {
   r.certified_gap = parse_optional(f[9], "certified_gap");
   r.iterations = parse_integer<long>(f[10], "iterations");
   r.sequences = parse_integer<long>(f[11], "sequences");
-  r.time_s = parse_double(f[12], "time_s");
+  if (f.size() == kColumns) {
+    r.outage_max_limit_s = parse_optional(f[12], "outage_max_limit_s");
+    r.outage_total_limit_s = parse_optional(f[13], "outage_total_limit_s");
+    r.outage_max_s = parse_optional(f[14], "outage_max_s");
+    r.outage_total_s = parse_optional(f[15], "outage_total_s");
+  }
+  r.time_s = parse_double(f.back(), "time_s");
   if (r.method.empty()) throw std::invalid_argument("empty method");
   return r;
 }
@@ -135,7 +152,7 @@ CampaignCsv read_campaign_csv(const std::string& path) {
       continue;
     }
     if (!columns_seen) {
-      if (line != campaign_csv_columns())
+      if (line != campaign_csv_columns() && line != campaign_csv_columns_without_outage())
         throw std::runtime_error(path + ": not a campaign results file (columns differ)");
       columns_seen = true;
       continue;
@@ -166,18 +183,40 @@ const std::vector<std::string>& global_optimum_methods() {
   return names;
 }
 
+const std::vector<std::string>& outage_methods() {
+  static const std::vector<std::string> names{"outage", "outage-dp"};
+  return names;
+}
+
+namespace {
+
+bool planned_within_outage_limits(const CampaignRow& r) {
+  const auto& names = outage_methods();
+  return (r.outage_max_limit_s || r.outage_total_limit_s) &&
+         std::find(names.begin(), names.end(), r.method) != names.end();
+}
+
+}  // namespace
+
 void fill_gaps(std::vector<CampaignRow>& rows) {
   const auto& refs = global_optimum_methods();
   std::map<std::size_t, double> best;
+  std::map<std::size_t, double> best_outage;
   for (const CampaignRow& r : rows) {
-    if (!r.length || r.feasible != true || std::find(refs.begin(), refs.end(), r.method) == refs.end()) continue;
+    if (!r.length || r.feasible != true) continue;
+    if (planned_within_outage_limits(r)) {
+      if (r.method == outage_methods().front()) best_outage[r.instance] = *r.length;
+      continue;
+    }
+    if (std::find(refs.begin(), refs.end(), r.method) == refs.end()) continue;
     const auto [it, inserted] = best.emplace(r.instance, *r.length);
     if (!inserted) it->second = std::min(it->second, *r.length);
   }
   for (CampaignRow& r : rows) {
     r.gap.reset();
-    const auto it = best.find(r.instance);
-    if (it == best.end() || !r.length || r.feasible != true) continue;
+    const std::map<std::size_t, double>& reference = planned_within_outage_limits(r) ? best_outage : best;
+    const auto it = reference.find(r.instance);
+    if (it == reference.end() || !r.length || r.feasible != true) continue;
     const double ref = it->second;
     if (ref > 0.0) {
       r.gap = (*r.length - ref) / ref;

@@ -79,6 +79,9 @@ std::string header(const CampaignConfig& c, const Shard& shard, std::size_t rows
   std::string refs;
   for (const std::string& m : global_optimum_methods()) refs += (refs.empty() ? "" : ", ") + m;
   os << "# gap: (length - best " << refs << " length of the instance) / that length; empty when none ran\n";
+  if (c.outage.any()) {
+    os << "# outage gap: rows of outage, outage-dp against the outage length of the instance\n";
+  }
   os << "# load: pandas.read_csv(path, comment='#')\n";
   os << campaign_csv_columns() << '\n';
   return os.str();
@@ -122,6 +125,8 @@ CampaignRow run_pair(const CampaignConfig& c, const CampaignInstance& inst, cons
   row.stations = inst.stations;
   row.layout = std::string(core::to_string(c.layout.layout));
   row.method = method;
+  row.outage_max_limit_s = c.outage.max_duration_s;
+  row.outage_total_limit_s = c.outage.total_duration_s;
   const auto t0 = std::chrono::steady_clock::now();
   auto failed = [&](const char* status, const std::string& what) {
     row.status = status;
@@ -139,6 +144,10 @@ CampaignRow run_pair(const CampaignConfig& c, const CampaignInstance& inst, cons
     row.certified_gap = run.certified_gap;
     row.iterations = run.result.stats.iterations;
     row.sequences = run.result.stats.sequences_evaluated;
+    if (run.result.feasible() && run.result.outage) {
+      row.outage_max_s = run.result.outage->max_duration;
+      row.outage_total_s = run.result.outage->total_duration;
+    }
   } catch (const core::LimitError& e) {
     failed("limit", e.what());
   } catch (const std::exception& e) {

@@ -32,6 +32,9 @@ struct CampaignConfig {
   std::uint64_t seed = 1;
   std::vector<std::string> methods{"paper"};  ///< in the order of the rows
   core::MethodParameters method_options;      ///< every method reads its own
+  /// Outage limits given to every instance (the config's "outage", or --max-outage /
+  /// --total-outage): the outage methods plan within them, the others ignore them.
+  core::OutageLimits outage;
 
   [[nodiscard]] std::size_t total_instances() const { return instances * stations.size(); }
   [[nodiscard]] std::size_t total_pairs() const { return total_instances() * methods.size(); }
@@ -50,7 +53,8 @@ core::Scenario make_instance_scenario(const CampaignConfig& config, const Campai
 /// empty method list or a repeated method, a bad geometry).
 void validate(const CampaignConfig& config);
 
-/// The config as JSON: instances, stations, seed, methods, layout {...}, method_options {...}.
+/// The config as JSON: instances, stations, seed, methods, layout {...}, method_options {...},
+/// and outage {...} when a limit is given.
 nlohmann::json to_json(const CampaignConfig& config);
 /// Reads a config object; missing keys keep the defaults, unknown keys are an error (the keys
 /// cellfly itself adds to a stored campaign.json - shard, version, merged_from - are ignored).

@@ -21,8 +21,12 @@ struct CampaignRow {
   std::optional<double> gap;            ///< (length - best global) / best global
   std::optional<double> certified_gap;  ///< when the method certifies one
   long iterations = 0;
-  long sequences = 0;   ///< sequences evaluated
-  double time_s = 0.0;  ///< wall time of the method on the instance
+  long sequences = 0;                          ///< sequences evaluated
+  double time_s = 0.0;                         ///< wall time of the method on the instance
+  std::optional<double> outage_max_limit_s;    ///< the campaign's limit on each outage, s
+  std::optional<double> outage_total_limit_s;  ///< the campaign's limit on all outages together, s
+  std::optional<double> outage_max_s;          ///< the longest outage of the path (outage methods, feasible)
+  std::optional<double> outage_total_s;        ///< all outages of the path together
 
   /// Every field except time_s (which differs from run to run) and gap (derived).
   [[nodiscard]] bool same_result(const CampaignRow& other) const;
@@ -30,6 +34,9 @@ struct CampaignRow {
 
 /// The column names, comma separated, without a newline.
 const std::string& campaign_csv_columns();
+/// The columns of results files written before the outage columns: still read (their rows
+/// have no outage fields), never written.
+const std::string& campaign_csv_columns_without_outage();
 /// One CSV line without a newline; numbers in shortest round-trip form, empty for none.
 std::string to_csv_line(const CampaignRow& row);
 /// Parses a line written by to_csv_line; throws std::invalid_argument on a malformed one.
@@ -50,9 +57,14 @@ void sort_rows(std::vector<CampaignRow>& rows, const std::vector<std::string>& m
 
 /// Fills every row's gap from the best feasible length among the rows of the same instance
 /// whose method finds the global optimum (global_optimum_methods()); empty when none ran.
+/// Rows of the outage methods (outage_methods()) planned under outage limits are measured
+/// against the exact outage optimum instead (the `outage` row of the instance).
 void fill_gaps(std::vector<CampaignRow>& rows);
 
 /// The methods whose length is the global optimum, the reference of the gap column.
 const std::vector<std::string>& global_optimum_methods();
+
+/// The methods that plan within the outage limits; the first is the exact one.
+const std::vector<std::string>& outage_methods();
 
 }  // namespace cellfly::verify
