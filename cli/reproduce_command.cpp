@@ -48,6 +48,7 @@ void run_reproduce(const ReproduceArgs& a) {
   record(summary, "Fig. 13", reproduce::tradeoff_figure(ctx));
   record(summary, "Gap to the exact optimum", reproduce::gap_figure(ctx, runs));
   record(summary, "Runtime vs L", reproduce::runtime_figure(ctx));
+  record(summary, "Mission time vs the outage limit", reproduce::outage_figure(ctx));
   write_text((ctx.out / "summary.md").string(), summary);
   std::cout << "wrote summary.md ("
             << reproduce::fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1)

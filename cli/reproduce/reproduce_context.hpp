@@ -57,5 +57,6 @@ FigureOutput all_methods_figure(const Context& ctx);                            
 FigureOutput tradeoff_figure(const Context& ctx);                                          // Fig. 13
 FigureOutput gap_figure(const Context& ctx, const std::vector<InstanceRun>& runs);
 FigureOutput runtime_figure(const Context& ctx);
+FigureOutput outage_figure(const Context& ctx);  // mission time vs T_max (docs/outage.md)
 
 }  // namespace cellfly::cli::reproduce

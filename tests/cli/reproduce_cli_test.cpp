@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -45,9 +46,9 @@ cellfly::test::CommandResult* ReproduceCommand::result_ = nullptr;
 
 TEST_F(ReproduceCommand, WritesEveryFigureAsWellFormedSvg) {
   ASSERT_EQ(result_->exit_code, 0) << result_->err;
-  for (const char* name :
-       {"fig07_08_sequences.svg", "fig09_method2_paths.svg", "fig10_length_vs_q.svg", "fig11_iterations.svg",
-        "fig12_all_methods.svg", "fig13_tradeoff.svg", "gap_ecdf.svg", "runtime_vs_l.svg"}) {
+  for (const char* name : {"fig07_08_sequences.svg", "fig09_method2_paths.svg", "fig10_length_vs_q.svg",
+                           "fig11_iterations.svg", "fig12_all_methods.svg", "fig13_tradeoff.svg", "gap_ecdf.svg",
+                           "runtime_vs_l.svg", "outage_time_vs_tmax.svg", "outage_time_vs_tmax_disconnected.svg"}) {
     const std::string svg = read_file(dir_->path() / name);
     ASSERT_FALSE(svg.empty()) << name;
     const auto check = cellfly::testing::check_xml(svg);
@@ -96,6 +97,133 @@ TEST_F(ReproduceCommand, MethodTwoLengthsDoNotGrowWithQ) {
   }
   ASSERT_EQ(qs, (std::vector<int>{2, 4, 8, 16, 32}));
   for (std::size_t k = 1; k < lengths.size(); ++k) EXPECT_LE(lengths[k], lengths[k - 1]) << "Q = " << qs[k];
+}
+
+// One row of outage_time_vs_tmax.csv.
+struct OutageRow {
+  std::string map;
+  double t_max = 0.0;
+  std::string method;
+  bool feasible = false;
+  double length = 0.0;
+};
+
+std::vector<OutageRow> outage_rows(const std::filesystem::path& file) {
+  std::stringstream csv(read_file(file));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "map,t_max_s,method,grid_m,feasible,length_m,time_s,runtime_s");
+  std::vector<OutageRow> rows;
+  while (std::getline(csv, line)) {
+    const auto f = split(line, ',');
+    EXPECT_EQ(f.size(), 8U) << line;
+    if (f.size() != 8U) continue;
+    OutageRow r{f[0], std::stod(f[1]), f[2], f[4] == "1", f[4] == "1" ? std::stod(f[5]) : 0.0};
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// The least over chains of stations from one covering the start to one covering the goal of
+// the largest gap max(0, |ci - cj| - ri - rj) along the chain (minimax, Floyd-Warshall).
+double bottleneck_gap(const nlohmann::json& sc) {
+  const auto& st = sc["stations"];
+  const std::size_t n = st.size();
+  const double r = sc["radius"].get<double>();
+  auto pos = [&](std::size_t i) { return std::pair{st[i]["x"].get<double>(), st[i]["y"].get<double>()}; };
+  std::vector<std::vector<double>> g(n, std::vector<double>(n, 0.0));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto [xi, yi] = pos(i);
+      const auto [xj, yj] = pos(j);
+      g[i][j] = std::max(0.0, std::hypot(xi - xj, yi - yj) - 2.0 * r);
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) g[i][j] = std::min(g[i][j], std::max(g[i][k], g[k][j]));
+  auto covers = [&](std::size_t i, const nlohmann::json& p) {
+    const auto [x, y] = pos(i);
+    return std::hypot(p[0].get<double>() - x, p[1].get<double>() - y) <= r;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if (covers(i, sc["start"]) && covers(j, sc["goal"])) best = std::min(best, g[i][j]);
+  return best;
+}
+
+double straight_length(const nlohmann::json& sc) {
+  return std::hypot(sc["goal"][0].get<double>() - sc["start"][0].get<double>(),
+                    sc["goal"][1].get<double>() - sc["start"][1].get<double>());
+}
+
+// Mission time against T_max: the exact curve never rises, starts at today's answer and ends at
+// the straight line; on the disconnected map nothing is feasible below the narrowest gap (found
+// here from the stations) and the exact method is feasible above it; the DP is feasible only
+// where the exact method is, and never shorter.
+TEST_F(ReproduceCommand, OutageCurvesFromTodaysAnswerToTheStraightLine) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  const std::vector<OutageRow> rows = outage_rows(dir_->path() / "outage_time_vs_tmax.csv");
+  const nlohmann::json def = nlohmann::json::parse(read_file(source_path("examples/scenarios/default.json")));
+  const nlohmann::json dis = nlohmann::json::parse(read_file(source_path("examples/scenarios/disconnected.json")));
+  const auto today = run_cellfly("plan '" + source_path("examples/scenarios/default.json") + "' --json -");
+  ASSERT_EQ(today.exit_code, 0) << today.err;
+  const double today_length = nlohmann::json::parse(today.out)["length"].get<double>();
+  const double gap = bottleneck_gap(dis);
+  const double speed = 30.0;  // neither file sets uav.speed
+  ASSERT_GT(gap, 200.0);
+
+  for (const std::string map : {"default", "disconnected"}) {
+    const nlohmann::json& sc = map == "default" ? def : dis;
+    std::vector<OutageRow> exact;
+    std::vector<OutageRow> dp;
+    for (const OutageRow& r : rows) {
+      if (r.map != map) continue;
+      (r.method == "outage" ? exact : dp).push_back(r);
+    }
+    ASSERT_GE(exact.size(), 5U) << map;
+    ASSERT_EQ(dp.size(), exact.size()) << map;
+    double previous = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < exact.size(); ++k) {
+      EXPECT_EQ(dp[k].t_max, exact[k].t_max);
+      if (k > 0) EXPECT_GT(exact[k].t_max, exact[k - 1].t_max);
+      if (exact[k].feasible) {
+        EXPECT_LE(exact[k].length, previous * (1.0 + 1e-9)) << map << " at T_max " << exact[k].t_max;
+        previous = exact[k].length;
+      }
+      if (dp[k].feasible) {
+        EXPECT_TRUE(exact[k].feasible) << map << " at T_max " << exact[k].t_max;
+        EXPECT_GE(dp[k].length, exact[k].length * (1.0 - 1e-9)) << map << " at T_max " << exact[k].t_max;
+      }
+      if (map == "disconnected") {
+        const bool above = exact[k].t_max * speed > gap;
+        EXPECT_EQ(exact[k].feasible, above) << "T_max " << exact[k].t_max << ", gap " << gap / speed << " s";
+      }
+    }
+    EXPECT_EQ(exact.front().t_max, 0.0);
+    EXPECT_NEAR(exact.back().t_max, straight_length(sc) / speed, 1e-6);
+    ASSERT_TRUE(exact.back().feasible) << map;
+    EXPECT_NEAR(exact.back().length, straight_length(sc), 1e-9 * straight_length(sc)) << map;
+    if (map == "default") {
+      ASSERT_TRUE(exact.front().feasible);
+      EXPECT_NEAR(exact.front().length, today_length, 1e-9 * today_length);
+    } else {
+      EXPECT_FALSE(exact.front().feasible);
+      EXPECT_FALSE(dp.front().feasible);
+    }
+  }
+  // The thresholds file: 0 on the connected map, the narrowest gap's duration on the other.
+  std::stringstream thresholds(read_file(dir_->path() / "outage_thresholds.csv"));
+  std::string line;
+  std::getline(thresholds, line);
+  EXPECT_EQ(line, "map,threshold_s,straight_s");
+  std::getline(thresholds, line);
+  EXPECT_EQ(split(line, ',')[0], "default");
+  EXPECT_EQ(std::stod(split(line, ',')[1]), 0.0);
+  std::getline(thresholds, line);
+  EXPECT_EQ(split(line, ',')[0], "disconnected");
+  EXPECT_NEAR(std::stod(split(line, ',')[1]), gap / speed, 1e-8);
 }
 
 // `--scenario FILE`: the single-map figures are titled with that scenario's name, Table 3 times
