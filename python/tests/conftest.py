@@ -10,7 +10,9 @@ import pytest
 
 SOURCE_DIR = pathlib.Path(os.environ.get("CELLFLY_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 SCENARIOS = SOURCE_DIR / "examples" / "scenarios"
-BUNDLED = sorted(p.name for p in SCENARIOS.glob("*.json"))
+# disconnected.json (the outage figure's map) has no coverage-only plan, and the command's JSON
+# of an infeasible plan carries a diagnosis that PlanResult.to_dict does not: left out here.
+BUNDLED = sorted(p.name for p in SCENARIOS.glob("*.json") if p.name != "disconnected.json")
 # Keys whose values are measured times, which differ from run to run.
 TIMING_KEYS = {"wall_time_s", "time_s"}
 

@@ -87,7 +87,7 @@ def test_unknown_option_names_the_known_ones(default_path):
         cellfly.plan(sc, "paper", tolerence=1e-3)
     assert str(e.value) == ('unknown method parameter "tolerence" (did you mean "tolerance"?) (known: tolerance, '
                             'max_iterations, branch_and_bound, optimum_floor, max_sequences, max_expansions, '
-                            'quantisation, global_search)')
+                            'quantisation, global_search, grid, neighbours)')
 
 
 def test_parameters_are_the_table_of_cellfly_methods():
