@@ -83,6 +83,8 @@ std::optional<std::string> height_error(Channel c, double h_ut) {
   return text;
 }
 
+// TR 36.777 Table B-1: the aerial formula for RMa-AV at 10 < h <= 40 m (P_LOS = 1 above), UMa-AV at
+// 22.5 < h <= 100 m (P_LOS = 1 above) and UMi-AV at 22.5 < h <= 300 m.
 double los_probability(Channel c, double d2d, double h_ut) {
   const double lh = std::log10(h_ut);
   switch (c) {
@@ -98,6 +100,7 @@ double los_probability(Channel c, double d2d, double h_ut) {
   return 1.0;
 }
 
+// TR 36.777 Table B-2, LoS rows.
 double los_path_loss_db(Channel c, double d3d, double h_ut, double fc_ghz) {
   const double lh = std::log10(h_ut);
   const double ld = std::log10(d3d);
@@ -112,6 +115,7 @@ double los_path_loss_db(Channel c, double d3d, double h_ut, double fc_ghz) {
   return 0.0;
 }
 
+// TR 36.777 Table B-2, NLoS rows (UMa-AV's NLoS has no max with LoS in the report).
 double nlos_path_loss_db(Channel c, double d3d, double h_ut, double fc_ghz) {
   const double lh = std::log10(h_ut);
   const double ld = std::log10(d3d);
@@ -129,6 +133,7 @@ double nlos_path_loss_db(Channel c, double d3d, double h_ut, double fc_ghz) {
   return 0.0;
 }
 
+// TR 36.777 Table B-2, the shadow-fading column.
 double los_shadow_sigma_db(Channel c, double h_ut) {
   switch (c) {
     case Channel::FreeSpace: return 0.0;

@@ -84,6 +84,45 @@ TEST(AerialChannel, UmiAvAt60mAnd300m) {
   EXPECT_EQ(nlos_shadow_sigma_db(Channel::UmiAv, 60.0), 8.0);
 }
 
+TEST(AerialChannel, TheFloorsAndHeightBranchesOfTableB1) {
+  // RMa-AV, h = 15 m: 1350.8 log10 15 - 1602 = -13.34 < 18, so d1 = 18; p1 = 15021 * 1.176091 - 16053 = 1613.0668;
+  // P_LOS(2000) = 18/2000 + exp(-2000/1613.0668) (1 - 0.009) = 0.009 + 0.289421 * 0.991 = 0.295816.
+  EXPECT_NEAR(los_probability(Channel::RmaAv, 2000.0, 15.0), 0.295816, 1e-6);
+  // RMa-AV, h = 11 m: 15021 log10 11 - 16053 = -410.24, so p1 = 1000: P_LOS(2000) = 0.009 + exp(-2) * 0.991 = 0.143117.
+  EXPECT_NEAR(los_probability(Channel::RmaAv, 2000.0, 11.0), 0.143117, 1e-6);
+  // RMa-AV at 40 m is still the formula (10 < h <= 40): d1 = 1350.8 * 1.602060 - 1602 = 562.0626,
+  // p1 = 15021 * 1.602060 - 16053 = 8011.5431; P_LOS(3000) = 0.187354 + exp(-0.374460) * 0.812646 = 0.187354 + 0.687661
+  // * 0.812646 = 0.746179.
+  EXPECT_NEAR(los_probability(Channel::RmaAv, 3000.0, 40.0), 0.746179, 1e-6);
+  EXPECT_EQ(los_probability(Channel::RmaAv, 3000.0, 40.5), 1.0);
+  // UMa-AV at 100 m is the formula (22.5 < h <= 100): d1 = 920 - 700 = 220, p1 = 8600 - 3800 = 4800;
+  // P_LOS(1000) = 0.22 + exp(-1000/4800) * 0.78 = 0.22 + 0.811936 * 0.78 = 0.853310.
+  EXPECT_NEAR(los_probability(Channel::UmaAv, 1000.0, 100.0), 0.853310, 1e-6);
+  EXPECT_EQ(los_probability(Channel::UmaAv, 1000.0, 100.5), 1.0);
+  // UMa-AV, h = 30 m: 460 log10 30 - 700 = -20.52, so d1 = 18; p1 = 4300 * 1.477121 - 3800 = 2551.6214;
+  // P_LOS(200) = 0.09 + exp(-200/2551.6214) * 0.91 = 0.09 + 0.924612 * 0.91 = 0.931397.
+  EXPECT_NEAR(los_probability(Channel::UmaAv, 200.0, 30.0), 0.931397, 1e-6);
+  // UMi-AV, h = 30 m: 294.05 * 1.477121 - 432.94 = 1.41, so d1 = 18; p1 = 233.98 * 1.477121 - 0.95 = 344.6668;
+  // P_LOS(200) = 0.09 + exp(-0.580271) * 0.91 = 0.09 + 0.559747 * 0.91 = 0.599370.
+  EXPECT_NEAR(los_probability(Channel::UmiAv, 200.0, 30.0), 0.599370, 1e-6);
+  // UMi-AV at 300 m (the formula holds up to 300 m): d1 = 294.05 * 2.477121 - 432.94 = 295.4575,
+  // p1 = 233.98 * 2.477121 - 0.95 = 578.6468; P_LOS(1000) = 0.295458 + 0.177609 * 0.704542 = 0.420591.
+  EXPECT_NEAR(los_probability(Channel::UmiAv, 1000.0, 300.0), 0.420591, 1e-6);
+}
+
+TEST(AerialChannel, TheFloorsOfTableB2) {
+  // RMa-AV LoS exponent 23.9 - 1.8 log10 200 = 19.758 is floored at 20: at d3D = 1000 m and 0.7 GHz,
+  // PL = 20 * 3 + 20 log10(40 pi 0.7 / 3) = 60 + 29.34373 = 89.34373 dB.
+  EXPECT_NEAR(los_path_loss_db(Channel::RmaAv, 1000.0, 200.0, 0.7), 89.34373, 1e-5);
+  // UMi-AV LoS is floored by free space: at h = 300 m, d3D = 10 m, 2 GHz the formula gives
+  // 30.9 + (22.25 - 0.5 * 2.477121) * 1 + 6.02060 = 57.93204 dB, free space 20 log10(40 pi 10 * 2 / 3) = 58.46237 dB.
+  EXPECT_NEAR(los_path_loss_db(Channel::UmiAv, 10.0, 300.0, 2.0), 58.46237, 1e-5);
+  // sigma_LOS at 200 m: RMa-AV 4.2 exp(-0.92) = 1.67378 dB, UMa-AV 4.64 exp(-1.32) = 1.23951 dB.
+  EXPECT_NEAR(los_shadow_sigma_db(Channel::RmaAv, 200.0), 1.67378, 1e-5);
+  EXPECT_NEAR(los_shadow_sigma_db(Channel::UmaAv, 200.0), 1.23951, 1e-5);
+  EXPECT_EQ(nlos_shadow_sigma_db(Channel::RmaAv, 200.0), 6.0);
+}
+
 TEST(AerialChannel, HeightRangesAreTheReports) {
   EXPECT_FALSE(height_error(Channel::UmaAv, 22.6).has_value());
   EXPECT_FALSE(height_error(Channel::UmaAv, 300.0).has_value());
