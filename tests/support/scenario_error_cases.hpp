@@ -106,6 +106,23 @@ inline std::vector<ScenarioErrorCase> scenario_error_cases() {
        "link.snr_ref_db = 5000 is out of range (|x| <= 1000)"},
       {"LinkRadiusAbsurd", with_stations(R"("link": {"snr_ref_db": 300}, )" + ok_ends),
        "the link budget's coverage radius = 5.06991e+13 m is out of range (1e-3 m <= radius <= 1e9 m)"},
+      // The heights of TR 36.777 Table B-2: (10, 300] m for RMa-AV, (22.5, 300] m for UMa-AV and UMi-AV.
+      {"LinkHeightBelowUmiAv", with_stations(R"("link": {"model": "umi-av", "uav_altitude": 20}, )" + ok_ends),
+       "link: link.model \"umi-av\" is defined for UAV heights 22.5 m < uav_altitude <= 300 m (TR 36.777 Table B-2), "
+       "got 20 m; below that the report uses the terrestrial UMi model of TR 38.901, which cellfly does not implement"},
+      {"LinkHeightAboveRmaAv", with_stations(R"("link": {"model": "rma-av", "uav_altitude": 300.5}, )" + ok_ends),
+       "link: link.model \"rma-av\" is defined for UAV heights 10 m < uav_altitude <= 300 m (TR 36.777 Table B-2), "
+       "got 300.5 m"},
+      {"LinkHeightBelowAnyModel", with_stations(R"("link": {"model": "rma-av", "uav_altitude": 1}, )" + ok_ends),
+       "link: link.model \"rma-av\" is defined for UAV heights 10 m < uav_altitude <= 300 m (TR 36.777 Table B-2), "
+       "got 1 m"},
+      {"StationLinkHeightOutsideUmaAv",
+       R"({"link": {"model": "uma-av", "uav_altitude": 50, "gbs_height": 25}, "stations": [[0, 0],
+          {"x": 800, "y": 0, "link": {"uav_altitude": 22.5}}], )" +
+           ok_ends + "}",
+       "stations[1].link: link.model \"uma-av\" is defined for UAV heights 22.5 m < uav_altitude <= 300 m (TR 36.777 "
+       "Table B-2), got 22.5 m; below that the report uses the terrestrial UMa model of TR 38.901, which cellfly does "
+       "not implement"},
       // Start and goal.
       {"MissingStart", with_stations(R"("radius": 500, "goal": [800, 0])"), "missing \"start\""},
       {"MissingGoal", with_stations(R"("radius": 500, "start": [0, 0])"), "missing \"goal\""},
