@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -137,6 +138,95 @@ TEST(MapOutputs, LonLatScenarioPlansInMetresAndAnswersInLonLat) {
       run_cellfly("plan '" + scenario.string() + "' --start 8.499,47.3 --goal 8.505,47.3 --json -");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NEAR(json::parse(again.out)["geodesic_length"].get<double>(), 0.5 * 907.55084, 1e-5);
+}
+
+// Two stations 0.01 degrees of longitude (1064.6 m) apart at 17 S on either side of the
+// antimeridian (Fiji); each 600 m disk reaches over it (0.005 degrees there is 532.3 m).
+const char* kFiji = R"({"coordinates": "lonlat", "radius": 600, "stations": [{"id": "west", "x": 179.995, "y": -17},
+    {"id": "east", "x": -179.995, "y": -17}], "start": [179.991, -17.001], "goal": [-179.991, -16.999]})";
+
+void expect_lonlat_in_range(const json& position) {
+  EXPECT_GE(position[0].get<double>(), -180.0) << position;
+  EXPECT_LE(position[0].get<double>(), 180.0) << position;
+  EXPECT_GE(position[1].get<double>(), -90.0) << position;
+  EXPECT_LE(position[1].get<double>(), 90.0) << position;
+}
+
+TEST(MapOutputs, GeoJsonIsCutAtTheAntimeridian) {
+  TempDir dir;
+  const auto scenario = dir.write("fiji.json", kFiji);
+  const auto geo = dir.path() / "f.geojson";
+  const CommandResult r =
+      run_cellfly("plan '" + scenario.string() + "' --json - --geojson '" + geo.string() + "' --geojson-disks");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json plan = json::parse(r.out);
+  ASSERT_TRUE(plan["feasible"].get<bool>());
+  // The planar projection is centred on the antimeridian: the path is the short way over it,
+  // 0.018 degrees of longitude (1916 m) and 0.002 of latitude (221 m), not around the Earth.
+  EXPECT_LT(plan["length"].get<double>(), 2000.0);
+  EXPECT_GT(plan["length"].get<double>(), 1900.0);
+  EXPECT_NEAR(plan["length"].get<double>() / plan["geodesic_length"].get<double>(), 1.0, 1e-6);
+  const json doc = json::parse(read_file(geo));
+
+  // The path: a MultiLineString of the waypoints with the cut point inserted.
+  const json& waypoints = plan["waypoints_lonlat"];
+  std::size_t cross = 0;  // the waypoint after the step over the antimeridian
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    if (waypoints[i - 1][0].get<double>() > 0.0 && waypoints[i][0].get<double>() < 0.0) cross = i;
+  }
+  ASSERT_GT(cross, 0u) << waypoints;
+  const double lon_a = waypoints[cross - 1][0].get<double>();
+  const double lat_a = waypoints[cross - 1][1].get<double>();
+  const double lon_b = waypoints[cross][0].get<double>() + 360.0;
+  const double lat_b = waypoints[cross][1].get<double>();
+  const double lat_cut = lat_a + (180.0 - lon_a) / (lon_b - lon_a) * (lat_b - lat_a);
+  const json path = features_of(doc, "path").at(0)["geometry"];
+  ASSERT_EQ(path["type"], "MultiLineString");
+  ASSERT_EQ(path["coordinates"].size(), 2u);
+  const json& west = path["coordinates"][0];
+  const json& east = path["coordinates"][1];
+  ASSERT_EQ(west.size() + east.size(), waypoints.size() + 2);
+  for (std::size_t i = 0; i < cross; ++i) EXPECT_EQ(west[i], waypoints[i]);
+  for (std::size_t i = cross; i < waypoints.size(); ++i) EXPECT_EQ(east[i - cross + 1], waypoints[i]);
+  EXPECT_EQ(west.back()[0].get<double>(), 180.0);
+  EXPECT_EQ(east.front()[0].get<double>(), -180.0);
+  EXPECT_NEAR(west.back()[1].get<double>(), lat_cut, 1e-12);
+  EXPECT_NEAR(east.front()[1].get<double>(), lat_cut, 1e-12);
+
+  // The disks: a MultiPolygon each, its west part within [179.98, 180], its east part within
+  // [-180, -179.98] (600 m is 0.0056 degrees of longitude), both closed, meeting on the
+  // antimeridian at the same two latitudes.
+  const std::vector<json> disks = features_of(doc, "coverage");
+  ASSERT_EQ(disks.size(), 2u);
+  for (const json& disk : disks) {
+    ASSERT_EQ(disk["geometry"]["type"], "MultiPolygon") << disk["properties"];
+    const json& parts = disk["geometry"]["coordinates"];
+    ASSERT_EQ(parts.size(), 2u);
+    std::vector<std::vector<double>> cut_latitudes(2);
+    for (std::size_t side = 0; side < 2; ++side) {
+      ASSERT_EQ(parts[side].size(), 1u);  // one ring, no holes
+      const json& ring = parts[side][0];
+      ASSERT_GE(ring.size(), 4u);
+      EXPECT_EQ(ring.front(), ring.back());
+      for (const json& q : ring) {
+        expect_lonlat_in_range(q);
+        const double lon = q[0].get<double>();
+        if (side == 0) {
+          EXPECT_GE(lon, 179.98);
+        } else {
+          EXPECT_LE(lon, -179.98);
+        }
+        if (std::abs(lon) == 180.0 && &q != &ring.back()) cut_latitudes[side].push_back(q[1].get<double>());
+      }
+    }
+    ASSERT_EQ(cut_latitudes[0].size(), 2u);
+    std::sort(cut_latitudes[0].begin(), cut_latitudes[0].end());
+    std::sort(cut_latitudes[1].begin(), cut_latitudes[1].end());
+    EXPECT_EQ(cut_latitudes[0], cut_latitudes[1]);
+  }
+  for (const json& f : doc["features"]) {
+    if (f["geometry"]["type"] == "Point") expect_lonlat_in_range(f["geometry"]["coordinates"]);
+  }
 }
 
 TEST(MapOutputs, CheckTakesALonLatTrajectoryAndWritesGeoJson) {

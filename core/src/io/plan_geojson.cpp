@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "antimeridian_split.hpp"
 #include "cellfly/core/geodetic/geodesic.hpp"
 
 namespace cellfly::core {
@@ -15,6 +16,7 @@ class Positions {
  public:
   explicit Positions(const Scenario& sc) : sc_(sc) {}
   [[nodiscard]] Vec2 given(const Vec2& p) const { return sc_.projection ? sc_.projection->to_lonlat(p) : p; }
+  [[nodiscard]] bool lonlat() const { return sc_.projection.has_value(); }
   [[nodiscard]] json position(const Vec2& p) const {
     const Vec2 q = given(p);
     return json::array({q.x(), q.y()});
@@ -34,14 +36,36 @@ json station_id(const Scenario& sc, int k) {
   return k < 0 ? json(nullptr) : json(sc.stations[static_cast<std::size_t>(k)].id);
 }
 
+json positions(const std::vector<Vec2>& points) {
+  json out = json::array();
+  for (const Vec2& p : points) out.push_back(json::array({p.x(), p.y()}));
+  return out;
+}
+
+// A Polygon, or for a lon/lat disk across the antimeridian the MultiPolygon of its two sides.
 json disk_polygon(const Positions& at, const Station& s) {
-  json ring = json::array();
+  std::vector<Vec2> ring;
   for (int k = 0; k < kGeoJsonDiskVertices; ++k) {
     const double angle = 2.0 * std::numbers::pi * k / kGeoJsonDiskVertices;
-    ring.push_back(at.position(s.position + s.radius * Vec2(std::cos(angle), std::sin(angle))));
+    ring.push_back(at.given(s.position + s.radius * Vec2(std::cos(angle), std::sin(angle))));
   }
   ring.push_back(ring.front());  // a closed ring: the first position again
-  return {{"type", "Polygon"}, {"coordinates", json::array({ring})}};
+  const std::vector<std::vector<Vec2>> parts =
+      at.lonlat() ? split_ring_at_antimeridian(ring) : std::vector<std::vector<Vec2>>{ring};
+  if (parts.size() == 1) return {{"type", "Polygon"}, {"coordinates", json::array({positions(parts[0])})}};
+  json polygons = json::array();
+  for (const std::vector<Vec2>& part : parts) polygons.push_back(json::array({positions(part)}));
+  return {{"type", "MultiPolygon"}, {"coordinates", polygons}};
+}
+
+// A LineString, or for a lon/lat path across the antimeridian the MultiLineString of its pieces.
+json path_line(const Positions& at, const std::vector<Vec2>& lonlat) {
+  const std::vector<std::vector<Vec2>> pieces =
+      at.lonlat() ? split_line_at_antimeridian(lonlat) : std::vector<std::vector<Vec2>>{lonlat};
+  if (pieces.size() == 1) return {{"type", "LineString"}, {"coordinates", positions(pieces[0])}};
+  json lines = json::array();
+  for (const std::vector<Vec2>& piece : pieces) lines.push_back(positions(piece));
+  return {{"type", "MultiLineString"}, {"coordinates", lines}};
 }
 
 }  // namespace
@@ -57,15 +81,11 @@ nlohmann::json plan_geojson(const Scenario& sc, const std::vector<const PlanResu
   }
   for (const PlanResult* r : plans) {
     if (!r->feasible() || r->waypoints.size() < 2) continue;
-    json line = json::array();
     std::vector<Vec2> lonlat;
-    for (const Vec2& p : r->waypoints) {
-      line.push_back(at.position(p));
-      lonlat.push_back(at.given(p));
-    }
+    for (const Vec2& p : r->waypoints) lonlat.push_back(at.given(p));
     json properties = {{"feature", "path"}, {"method", r->method}, {"length", r->length}, {"time", r->time}};
     if (sc.projection) properties["geodesic_length"] = geodesic_length(lonlat);
-    features.push_back(feature({{"type", "LineString"}, {"coordinates", line}}, properties));
+    features.push_back(feature(path_line(at, lonlat), properties));
     for (const Handover& h : r->handovers) {
       features.push_back(feature(point(at, h.point), {{"feature", "handover"},
                                                       {"method", r->method},

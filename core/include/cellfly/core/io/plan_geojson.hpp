@@ -19,6 +19,8 @@ inline constexpr int kGeoJsonDiskVertices = 64;
 /// `disks`, a Polygon per station ("coverage": station id, radius in metres), the 64-gon
 /// inscribed in its disk, counter-clockwise. Positions are [lon, lat] for a lon/lat scenario and planar
 /// [x, y] metres otherwise; the top-level member "coordinates" says which ("lonlat"/"planar").
+/// A lon/lat path or disk that crosses longitude 180 is cut there (RFC 7946 section 3.1.9): a
+/// MultiLineString, a MultiPolygon of its two sides (docs/geodetic.md).
 nlohmann::json plan_geojson(const Scenario& scenario, const std::vector<const PlanResult*>& plans, bool disks);
 
 }  // namespace cellfly::core
