@@ -114,10 +114,8 @@ void run_queries(const PlanArgs& a, const core::Scenario& sc, const std::vector<
     doc["start"] = core::to_json(queries[i].start);
     doc["goal"] = core::to_json(queries[i].goal);
     if (!results[i].feasible()) {
-      if (results[i].status == core::PlanStatus::Disconnected && !gaps &&
-          sc.stations.size() <= core::kMaxGapDiagnosisStations) {
+      if (results[i].status == core::PlanStatus::Disconnected && !gaps)
         gaps = std::make_unique<core::CoverageGapTree>(sc);
-      }
       const core::InfeasibilityDiagnosis d =
           core::diagnose_infeasible(sc, queries[i].start, queries[i].goal, results[i].status, gaps.get());
       human << indented(core::diagnosis_text(d, one));

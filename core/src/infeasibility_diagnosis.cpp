@@ -4,6 +4,9 @@
 #include <limits>
 #include <memory>
 
+#include "cellfly/geometry/apollonius_neighbours.hpp"
+#include "cellfly/geometry/disjoint_sets.hpp"
+
 namespace cellfly::core {
 
 namespace {
@@ -52,24 +55,44 @@ CoverageGap coverage_gap(const Scenario& sc, int i, int j) {
 }
 
 CoverageGapTree::CoverageGapTree(const Scenario& sc) : scenario_(&sc), parent_(sc.stations.size(), -1) {
+  // Kruskal's algorithm over the Apollonius neighbours, which hold a minimum spanning tree of
+  // the complete graph of gaps (docs/math.md section 10).
   const std::size_t n = sc.stations.size();
-  std::vector<double> cost(n, kInfinity);
-  std::vector<char> in_tree(n, 0);
-  std::size_t next = 0;
-  for (std::size_t added = 0; added < n; ++added) {
-    const std::size_t u = next;
-    in_tree[u] = 1;
-    double best = kInfinity;
-    for (std::size_t v = 0; v < n; ++v) {
-      if (in_tree[v]) continue;
-      const double w = gap_distance(sc.stations[u], sc.stations[v]);
-      if (w < cost[v]) {
-        cost[v] = w;
-        parent_[v] = static_cast<int>(u);
-      }
-      if (cost[v] < best) {
-        best = cost[v];
-        next = v;
+  std::vector<geometry::Disk> disks;
+  disks.reserve(n);
+  for (const Station& s : sc.stations) disks.push_back({s.position, s.radius});
+  struct Edge {
+    double gap;
+    int a, b;
+  };
+  std::vector<Edge> edges;
+  for (const auto& [a, b] : geometry::apollonius_neighbours(disks))
+    edges.push_back(
+        {gap_distance(sc.stations[static_cast<std::size_t>(a)], sc.stations[static_cast<std::size_t>(b)]), a, b});
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.gap < y.gap; });
+  geometry::DisjointSets joined(n);
+  std::vector<std::vector<int>> adjacent(n);
+  for (const Edge& e : edges) {
+    if (joined.find(e.a) == joined.find(e.b)) continue;
+    joined.join_into(e.a, e.b);
+    adjacent[static_cast<std::size_t>(e.a)].push_back(e.b);
+    adjacent[static_cast<std::size_t>(e.b)].push_back(e.a);
+  }
+  // Each tree of the forest (one tree: the neighbours connect every disk) rooted at its first station.
+  std::vector<char> seen(n, 0);
+  std::vector<int> stack;
+  for (std::size_t root = 0; root < n; ++root) {
+    if (seen[root]) continue;
+    seen[root] = 1;
+    stack.push_back(static_cast<int>(root));
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      for (const int v : adjacent[static_cast<std::size_t>(u)]) {
+        if (seen[static_cast<std::size_t>(v)]) continue;
+        seen[static_cast<std::size_t>(v)] = 1;
+        parent_[static_cast<std::size_t>(v)] = u;
+        stack.push_back(v);
       }
     }
   }
@@ -106,10 +129,6 @@ InfeasibilityDiagnosis diagnose_infeasible(const Scenario& sc, Vec2 start, Vec2 
   }
   std::unique_ptr<CoverageGapTree> own;
   if (tree == nullptr) {
-    if (sc.stations.size() > kMaxGapDiagnosisStations) {
-      d.note = "the gap search is skipped above " + std::to_string(kMaxGapDiagnosisStations) + " stations";
-      return d;
-    }
     own = std::make_unique<CoverageGapTree>(sc);
     tree = own.get();
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 
 #include "cellfly/core/generators/rng.hpp"
@@ -177,13 +179,171 @@ TEST(InfeasibilityDiagnosis, BottleneckAgreesWithBruteForceOnRandomMaps) {
   EXPECT_GT(disconnected, 50);  // the maps must exercise the disconnected case
 }
 
-TEST(InfeasibilityDiagnosis, SkipsTheGapSearchOnHugeNetworks) {
+// The quadratic reference the diagnosis used before: Prim's algorithm over every pair, then the
+// tree path between the two stations.
+std::vector<CoverageGap> prim_path_gaps(const Scenario& sc, int a, int b) {
+  const std::size_t n = sc.stations.size();
+  auto gap = [&](std::size_t i, std::size_t j) {
+    return std::max(0.0, (sc.stations[i].position - sc.stations[j].position).norm() - sc.stations[i].radius -
+                             sc.stations[j].radius);
+  };
+  std::vector<int> parent(n, -1);
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<char> in_tree(n, 0);
+  std::size_t next = 0;
+  for (std::size_t added = 0; added < n; ++added) {
+    const std::size_t u = next;
+    in_tree[u] = 1;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t v = 0; v < n; ++v) {
+      if (in_tree[v]) continue;
+      if (gap(u, v) < cost[v]) {
+        cost[v] = gap(u, v);
+        parent[v] = static_cast<int>(u);
+      }
+      if (cost[v] < best) {
+        best = cost[v];
+        next = v;
+      }
+    }
+  }
+  auto up = [&](int k) {
+    std::vector<int> chain{k};
+    while (parent[static_cast<std::size_t>(chain.back())] >= 0)
+      chain.push_back(parent[static_cast<std::size_t>(chain.back())]);
+    return chain;
+  };
+  std::vector<int> up_a = up(a);
+  std::vector<int> up_b = up(b);
+  while (up_a.size() >= 2 && up_b.size() >= 2 && up_a[up_a.size() - 2] == up_b[up_b.size() - 2]) {
+    up_a.pop_back();
+    up_b.pop_back();
+  }
+  std::vector<int> path = up_a;
+  for (std::size_t k = up_b.size() - 1; k-- > 0;) path.push_back(up_b[k]);
+  std::vector<CoverageGap> out;
+  for (std::size_t k = 1; k < path.size(); ++k) out.push_back(coverage_gap(sc, path[k - 1], path[k]));
+  return out;
+}
+
+// The station whose disk holds p by the least signed distance, as the diagnosis picks it.
+int covering(const Scenario& sc, Vec2 p) {
+  int best = 0;
+  for (std::size_t i = 1; i < sc.stations.size(); ++i) {
+    if ((p - sc.stations[i].position).norm() - sc.stations[i].radius <
+        (p - sc.stations[static_cast<std::size_t>(best)].position).norm() -
+            sc.stations[static_cast<std::size_t>(best)].radius)
+      best = static_cast<int>(i);
+  }
+  return best;
+}
+
+TEST(InfeasibilityDiagnosis, AgreesWithTheQuadraticTreeOnSeededNetworks) {
+  // Disks of radius 0.5-3, one per 16 m^2 on average (below the density where they percolate:
+  // many components), some inside others; start and goal at the centres of two random stations.
+  int compared = 0;
+  for (const int n : {40, 300, 2000}) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      Rng rng(seed * 7919 + static_cast<std::uint64_t>(n));
+      const double side = 4.0 * std::sqrt(static_cast<double>(n));
+      std::vector<Vec2> centres;
+      std::vector<double> radii;
+      for (int i = 0; i < n; ++i) {
+        centres.emplace_back(rng.uniform(0.0, side), rng.uniform(0.0, side));
+        radii.push_back(rng.uniform(0.5, 3.0));
+      }
+      const auto s = static_cast<std::size_t>(rng.uniform() * n);
+      const auto g = static_cast<std::size_t>(rng.uniform() * n);
+      const Scenario sc = with_radii(centres, radii, centres[s], centres[g]);
+      const std::vector<CoverageGap> want = prim_path_gaps(sc, covering(sc, sc.start), covering(sc, sc.goal));
+      const bool apart = std::any_of(want.begin(), want.end(), [](const CoverageGap& x) { return x.distance > 0.0; });
+      if (!apart) continue;
+      ++compared;
+      const InfeasibilityDiagnosis d = diagnose_infeasible(sc, sc.start, sc.goal, PlanStatus::Disconnected);
+      ASSERT_TRUE(d.bottleneck.has_value()) << "n " << n << " seed " << seed;
+      std::vector<CoverageGap> want_outages;
+      for (const CoverageGap& x : want) {
+        if (x.distance > 0.0) want_outages.push_back(x);
+      }
+      ASSERT_EQ(d.outages.size(), want_outages.size()) << "n " << n << " seed " << seed;
+      for (std::size_t k = 0; k < want_outages.size(); ++k) {
+        EXPECT_EQ(d.outages[k].from, want_outages[k].from) << "n " << n << " seed " << seed << " gap " << k;
+        EXPECT_EQ(d.outages[k].to, want_outages[k].to) << "n " << n << " seed " << seed << " gap " << k;
+        EXPECT_EQ(d.outages[k].distance, want_outages[k].distance) << "n " << n << " seed " << seed << " gap " << k;
+      }
+      const CoverageGap& top = *std::max_element(
+          want.begin(), want.end(), [](const CoverageGap& x, const CoverageGap& y) { return x.distance < y.distance; });
+      EXPECT_EQ(d.bottleneck->distance, top.distance);
+      EXPECT_EQ(d.bottleneck->from, top.from);
+      EXPECT_EQ(d.bottleneck->to, top.to);
+    }
+  }
+  EXPECT_GE(compared, 12);  // most draws put start and goal in different components
+}
+
+TEST(InfeasibilityDiagnosis, CollinearStationsChainTheirGaps) {
+  // 50 unit disks 3 m apart on a line (a one-dimensional Apollonius graph): the only tree is
+  // the chain, every gap 3 - 2 = 1 m, in order from the start's station to the goal's.
   std::vector<Vec2> centres;
-  for (std::size_t i = 0; i <= kMaxGapDiagnosisStations; ++i) centres.emplace_back(3.0 * static_cast<double>(i), 0.0);
+  for (int i = 0; i < 50; ++i) centres.emplace_back(3.0 * i, 0.0);
   const Scenario sc = make_scenario(centres, 1.0, centres.front(), centres.back());
   const InfeasibilityDiagnosis d = diagnose_infeasible(sc, sc.start, sc.goal, PlanStatus::Disconnected);
-  EXPECT_FALSE(d.bottleneck.has_value());
-  EXPECT_EQ(d.note, "the gap search is skipped above 10000 stations");
+  ASSERT_EQ(d.outages.size(), 49u);
+  for (std::size_t k = 0; k < 49; ++k) {
+    EXPECT_EQ(d.outages[k].from, static_cast<int>(k));
+    EXPECT_EQ(d.outages[k].to, static_cast<int>(k + 1));
+    EXPECT_EQ(d.outages[k].distance, 1.0);
+  }
+  ASSERT_TRUE(d.bottleneck.has_value());
+  EXPECT_EQ(d.bottleneck->distance, 1.0);
+}
+
+TEST(InfeasibilityDiagnosis, DisksInsideOthersAndRepeatsJoinTheirHolder) {
+  // B inside A, C a repeat of B, D apart: the gap is A's to D's, 12 - 5 - 2 = 5 m, from (5, 0)
+  // to (10, 0); B's to D's would be 11 - 1 - 2 = 8 m.
+  const Scenario sc = with_radii({{0, 0}, {1, 0}, {1, 0}, {12, 0}}, {5, 1, 1, 2}, {1, 0}, {12, 0});
+  const InfeasibilityDiagnosis d = diagnose_infeasible(sc, sc.start, sc.goal, PlanStatus::Disconnected);
+  ASSERT_TRUE(d.bottleneck.has_value());
+  EXPECT_EQ(d.bottleneck->from, 0);
+  EXPECT_EQ(d.bottleneck->to, 3);
+  EXPECT_EQ(d.bottleneck->distance, 5.0);
+  EXPECT_EQ(d.bottleneck->from_point, Vec2(5, 0));
+  EXPECT_EQ(d.bottleneck->to_point, Vec2(10, 0));
+  ASSERT_EQ(d.outages.size(), 1u);
+}
+
+TEST(InfeasibilityDiagnosis, RunsOnTwoHundredThousandStations) {
+  // Two blocks of 100,000 overlapping disks (radius 0.6 on a unit grid jittered by up to
+  // 0.01, 250 x 400 each), 3 m apart between facing columns (gaps >= 2.98 - 1.2 = 1.78 m), and
+  // one larger disk (radius 1.1) in the east block's first column at row 123, which sets the
+  // least gap, to its west neighbour: 3 +- 0.02 - 0.6 - 1.1, within 1.28-1.3201 m (to the
+  // diagonal neighbours at least sqrt(2.98^2 + 0.98^2) - 1.7 = 1.437 m).
+  Rng rng(200000);
+  std::vector<Vec2> centres;
+  std::vector<double> radii;
+  int west = -1;
+  int east = -1;
+  for (int block = 0; block < 2; ++block) {
+    for (int col = 0; col < 250; ++col) {
+      for (int row = 0; row < 400; ++row) {
+        const double x = block == 0 ? col : 252.0 + col;
+        centres.emplace_back(x + rng.uniform(-0.01, 0.01), row + rng.uniform(-0.01, 0.01));
+        const bool big = block == 1 && col == 0 && row == 123;
+        radii.push_back(big ? 1.1 : 0.6);
+        if (big) east = static_cast<int>(centres.size()) - 1;
+        if (block == 0 && col == 249 && row == 123) west = static_cast<int>(centres.size()) - 1;
+      }
+    }
+  }
+  const Scenario sc = with_radii(centres, radii, centres.front(), centres.back());
+  const InfeasibilityDiagnosis d = diagnose_infeasible(sc, sc.start, sc.goal, PlanStatus::Disconnected);
+  ASSERT_TRUE(d.bottleneck.has_value());
+  ASSERT_EQ(d.outages.size(), 1u);
+  EXPECT_EQ(d.bottleneck->from, west);
+  EXPECT_EQ(d.bottleneck->to, east);
+  EXPECT_EQ(d.bottleneck->distance, coverage_gap(sc, west, east).distance);
+  EXPECT_GT(d.bottleneck->distance, 1.28);
+  EXPECT_LT(d.bottleneck->distance, 1.3201);
 }
 
 }  // namespace

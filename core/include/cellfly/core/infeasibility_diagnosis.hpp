@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,10 +8,6 @@
 #include "cellfly/core/scenario.hpp"
 
 namespace cellfly::core {
-
-/// Above this many stations the gap search (quadratic in the stations) is skipped; the nearest
-/// coverage of an uncovered start or goal (linear) is always given.
-inline constexpr std::size_t kMaxGapDiagnosisStations = 10'000;
 
 /// The coverage nearest to a point outside it.
 struct NearestCoverage {
@@ -41,12 +36,13 @@ struct InfeasibilityDiagnosis {
   std::optional<CoverageGap> bottleneck;
   /// Every positive gap along one chain that attains the bottleneck, start to goal.
   std::vector<CoverageGap> outages;
-  std::string note;  ///< why the gap search was skipped, if it was
+  std::string note;  ///< why there is no gap to report, if there is none
 };
 
-/// The gaps between the stations' disks as a minimum spanning forest (Prim's algorithm over
-/// every pair, exact; quadratic time, linear memory). Its path between two stations is a
-/// bottleneck (minimax) path in the complete graph of gaps.
+/// The gaps between the stations' disks as a minimum spanning tree of the complete graph of
+/// gaps, built by Kruskal's algorithm over the pairs of geometry::apollonius_neighbours (which
+/// hold such a tree): O(n log n) time and O(n) memory, exact up to the rounding of the gaps.
+/// Its path between two stations is a bottleneck (minimax) path in the complete graph of gaps.
 class CoverageGapTree {
  public:
   explicit CoverageGapTree(const Scenario& scenario);
@@ -63,7 +59,7 @@ CoverageGap coverage_gap(const Scenario& scenario, int i, int j);
 
 /// Diagnoses the start -> goal pair of an infeasible plan with status `status` (Planned gives
 /// an empty diagnosis). `tree` serves several queries on one network; when null, one is built
-/// (for networks up to kMaxGapDiagnosisStations) if the pair is disconnected.
+/// if the pair is disconnected.
 InfeasibilityDiagnosis diagnose_infeasible(const Scenario& scenario, Vec2 start, Vec2 goal, PlanStatus status,
                                            const CoverageGapTree* tree = nullptr);
 
