@@ -32,6 +32,8 @@ struct CheckArgs {
   std::string trajectory;
   std::string json;
   std::string svg;
+  std::string timeseries;
+  double dt = 1.0;
   MissionOverride mission;
   GeoJsonOutput geojson;
   InputOptionSet input;
@@ -130,6 +132,7 @@ void run_check(const CheckArgs& a) {
   std::vector<const core::PlanResult*> paths{&path};
   if (c.optimum) paths.push_back(&optimum);
   a.geojson.write(sc, paths);
+  if (!a.timeseries.empty()) write_text(a.timeseries, flight_timeseries(sc, path, a.dt));
   // With outage limits (the scenario's or the flags'): the pieces outside the coverage and
   // whether they meet them.
   const core::PlanResult outages = outage_check(sc, file.trajectory.waypoints);
@@ -170,6 +173,7 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "write the check as JSON to FILE, or - for stdout");
   cmd->add_option("--svg", args->svg,
                   "draw the scenario, the trajectory (uncovered stretches highlighted) and the optimum");
+  add_timeseries_options(*cmd, args->timeseries, args->dt);
   args->geojson.add_to(*cmd);
   args->mission.add_to(*cmd);
   args->input.add_to(*cmd);

@@ -156,5 +156,73 @@ TEST(LinkOutputs, VerifyWritesThePlansTimeseriesAndQueriesRefuseIt) {
   EXPECT_EQ(several.err, "cellfly: error: --timeseries samples one flight: it does not apply to several queries\n");
 }
 
+TEST(LinkOutputs, CheckWritesTheTrajectorysTimeseriesAlsoOutsideTheCoverage) {
+  TempDir dir;
+  const auto sc = dir.write("l.json", kLinked);
+  // Straight north from g0 at 100 m/s for 700 m: it leaves g0's 501.03 m disk after 5 s.
+  const auto tr = dir.write("t.json", R"({"waypoints": [[0, 0], [0, 700]]})");
+  const auto csv = dir.path() / "ts.csv";
+  const CommandResult r =
+      run_cellfly("check '" + sc.string() + "' '" + tr.string() + "' --timeseries '" + csv.string() + "' --dt 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(read_file(csv));
+  ASSERT_EQ(rows.size(), 9u);  // header, t = 0..7 s (the goal at 700 m / 100 m/s = 7 s)
+  EXPECT_EQ(rows[0][0], "t");
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto& row = rows[k + 1];
+    ASSERT_EQ(row.size(), 9u);
+    const double y = 100.0 * static_cast<double>(k);
+    EXPECT_DOUBLE_EQ(std::stod(row[0]), static_cast<double>(k));
+    EXPECT_NEAR(std::stod(row[1]), 0.0, 1e-9);
+    EXPECT_NEAR(std::stod(row[2]), y, 1e-9);
+    // g0 has the least power distance: y^2 - R^2 against 1000^2 + y^2 - R^2 for g1.
+    EXPECT_EQ(row[5], "g0");
+    EXPECT_NEAR(std::stod(row[6]), y, 1e-9);
+    const double snr = 80.0 - 10.0 * std::log10(y * y + 77.5 * 77.5);
+    EXPECT_NEAR(std::stod(row[7]), snr, 1e-9);
+    EXPECT_NEAR(std::stod(row[8]), snr - 25.9, 1e-9);
+  }
+  // At 600 m, outside the disk: 80 - 10 log10(360000 + 6006.25) = 80 - 55.63488 = 24.36511 dB, 1.53489 dB short.
+  EXPECT_NEAR(std::stod(rows[7][8]), -1.53489, 1e-5);
+}
+
+TEST(LinkOutputs, CheckTimeseriesOfALonLatTrajectoryHasItsLonLat) {
+  TempDir dir;
+  // One station at the projection's centre (every point of the file is there); the trajectory
+  // runs 0.009 degrees north along its meridian.
+  const auto sc = dir.write("ll.json", R"({"coordinates": "lonlat", "link": {}, "stations": [[8.5, 47.3]],
+      "start": [8.5, 47.3], "goal": [8.5, 47.3], "uav": {"speed": 100, "max_speed": 100}})");
+  const auto tr = dir.write("t.json", R"({"waypoints": [[8.5, 47.3], [8.5, 47.309]]})");
+  const auto csv = dir.path() / "ts.csv";
+  const CommandResult r =
+      run_cellfly("check '" + sc.string() + "' '" + tr.string() + "' --timeseries '" + csv.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(read_file(csv));
+  // WGS84 meridian radius of curvature M = a (1 - e^2) / (1 - e^2 sin^2 lat)^1.5; the projection
+  // has scale 1 at its centre (1 + 2e-8 within 1 km), so y metres north is y / M radians of
+  // latitude, M taken half-way (M changes by 2e-6 relative over the 1 km).
+  const double a = 6378137.0;
+  const double e2 = 0.00669437999014;
+  const auto meridian_radius = [&](double lat_deg) {
+    const double s = std::sin(lat_deg * M_PI / 180.0);
+    return a * (1.0 - e2) / std::pow(1.0 - e2 * s * s, 1.5);
+  };
+  // The whole trajectory: 0.009 degrees at M(47.3045) = 6369.96 km is 1000.59 m: header, t = 0..10 s, the goal.
+  const double length = meridian_radius(47.3045) * 0.009 * M_PI / 180.0;
+  ASSERT_EQ(rows.size(), 13u) << length;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const auto& row = rows[k];
+    ASSERT_EQ(row.size(), 9u);
+    const double y = std::stod(row[2]);
+    EXPECT_NEAR(y, k + 1 < rows.size() ? 100.0 * static_cast<double>(k - 1) : length, 1e-4);
+    EXPECT_NEAR(std::stod(row[1]), 0.0, 1e-6);   // on the central meridian
+    EXPECT_NEAR(std::stod(row[3]), 8.5, 1e-10);  // lon
+    const double lat = 47.3 + y / meridian_radius(47.3 + y / 2.0 / 111'200.0) * 180.0 / M_PI;
+    EXPECT_NEAR(std::stod(row[4]), lat, 1e-8) << "row " << k;  // 1e-8 degrees is 1.1 mm
+    EXPECT_NEAR(std::stod(row[6]), y, 1e-4);
+  }
+  EXPECT_NEAR(std::stod(rows.back()[4]), 47.309, 1e-9);
+}
+
 }  // namespace
 }  // namespace cellfly::test
