@@ -131,6 +131,31 @@ TEST(CoverageDecomposition, TriangleMeetsAtPowerVertex) {
   EXPECT_NEAR(p01->length(), s3 / 2.0 + s3 / 6.0, 1e-12);
 }
 
+// (0,0) r 4, (3,0) r 2 and (7,0) r 4 are circles of one pencil: all pass through
+// (3.5, +-sqrt(3.75)), and every radical axis is x = 3.5. The middle disk's power cell is a
+// segment of that axis (its disk lies in the union of the other two), so it has no cell, and the
+// outer two share one portal, the common chord from (3.5, -sqrt 3.75) to (3.5, sqrt 3.75). With a
+// fourth disk (3.5, -6) r 3 below the line the triangulation is two-dimensional; the power vertex
+// of the first, third and fourth is (3.5, -2.5625) (from x^2 + y^2 - 16 = (x - 3.5)^2 + (y + 6)^2
+// - 9), outside the lens, so the chord is unchanged.
+TEST(CoverageDecomposition, PencilOfCirclesKeepsTheOuterTwo) {
+  const double h = std::sqrt(3.75);
+  for (const bool planar : {false, true}) {
+    SCOPED_TRACE(planar ? "with a fourth disk" : "collinear");
+    std::vector<Disk> disks{{{0.0, 0.0}, 4.0}, {{3.0, 0.0}, 2.0}, {{7.0, 0.0}, 4.0}};
+    if (planar) disks.push_back({{3.5, -6.0}, 3.0});
+    const CoverageDecomposition dec = decompose_coverage(disks);
+    EXPECT_EQ(dec.has_cell[1], 0);
+    EXPECT_EQ(find_portal(dec, 0, 1), nullptr);
+    EXPECT_EQ(find_portal(dec, 1, 2), nullptr);
+    const Portal* p = find_portal(dec, 0, 2);
+    ASSERT_NE(p, nullptr);
+    EXPECT_TRUE(p->corner0 && p->corner1);
+    EXPECT_TRUE(near(p->end0, Vec2(3.5, -h), 1e-12) || near(p->end0, Vec2(3.5, h), 1e-12));
+    EXPECT_NEAR(p->length(), 2.0 * h, 1e-12);
+  }
+}
+
 // ---- properties against brute force ------------------------------------------------------
 
 std::vector<Disk> random_disks(int n, bool equal_radii) {

@@ -61,6 +61,25 @@ TEST(NavigationMesh, TangentDisksMeetAtOnePoint) {
   EXPECT_NEAR((m.portals[0].end0 - Vec2(1.0, 0.0)).norm(), 0.0, 1e-12);
 }
 
+// Circles of one pencil, all through (3.5, +-sqrt(3.75)): the middle disk lies in the union of
+// the outer two, which meet across their common chord as two disks do, two corners (the
+// pencil's common points, computed once). With a fourth disk (3.5, -6) r 3 below the line the
+// three remaining disks cross pairwise around a hole (their power vertex (3.5, -2.5625) is in
+// none of them: 3.5^2 + 2.5625^2 > 16, 3.4375 > 3): three corners and caps outside, three
+// around the hole.
+TEST(NavigationMesh, PencilOfCirclesThroughIrrationalPoints) {
+  const NavigationMesh line = mesh_of({{{0.0, 0.0}, 4.0}, {{3.0, 0.0}, 2.0}, {{7.0, 0.0}, 4.0}});
+  EXPECT_EQ(count(line, Kind::Cap), 2);
+  EXPECT_EQ(count(line, Kind::Triangle), 0);
+  EXPECT_EQ(line.vertices.size(), 2u);
+  ASSERT_EQ(line.portals.size(), 1u);
+  EXPECT_NEAR(line.portals[0].length(), 2.0 * std::sqrt(3.75), 1e-12);
+  const NavigationMesh planar = mesh_of({{{0.0, 0.0}, 4.0}, {{3.0, 0.0}, 2.0}, {{7.0, 0.0}, 4.0}, {{3.5, -6.0}, 3.0}});
+  EXPECT_EQ(count(planar, Kind::Cap), 6);
+  EXPECT_EQ(planar.vertices.size(), 6u);
+  EXPECT_GE(count(planar, Kind::Triangle), 2);
+}
+
 // Six unit disks on a hexagon of circumradius 1.8: an annulus of triangles between the
 // outer and inner chord hexagons, twelve caps.
 TEST(NavigationMesh, RingAroundAHole) {

@@ -4,10 +4,12 @@
 // exactly representable (small integers times a power of two, plus an integer offset), so that
 // tangencies, common points and coincidences hold exactly in the input and not only up to
 // rounding: tangent chains, a disk inside another touching it, several circles through one
-// point (Pythagorean triples), duplicates, circles through another's centre, collinear
+// point (Pythagorean triples), 3-8 circles of one pencil through two irrational points,
+// duplicates, circles through another's centre, collinear
 // centres, square and rhombic packings of exactly touching disks, 1 m disks next to 100 km
 // disks, start and goal on a boundary or at a tangency point, and offsets up to 1e6 m.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -51,6 +53,7 @@ class DegenerateBuilder {
 
   int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
   bool coin() { return pick(0, 1) == 1; }
+  std::mt19937_64& rng() { return rng_; }
 
   // A vector (a, b) of length c from a triple, in one of its 8 orientations, times k.
   core::Vec2 triple_vector(int t, double k, double* length) {
@@ -83,7 +86,7 @@ inline DegenerateCase degenerate_case(std::uint64_t seed, int index) {
   // A scale that is a power of two keeps every product exact.
   const double unit = std::ldexp(1.0, b.pick(-2, 6));
   std::vector<Vec2> specials;  // candidate start/goal points: boundary and tangency points
-  const int family = index % 11;
+  const int family = index % 12;
   switch (family) {
     case 0: {  // a tangent chain along a line with a triple's direction
       out.family = "tangent-chain";
@@ -205,6 +208,43 @@ inline DegenerateCase degenerate_case(std::uint64_t seed, int index) {
         specials.push_back(2.0 * c);
       }
       specials.push_back(Vec2(0.0, 0.0));
+      break;
+    }
+    case 11: {  // 3-8 circles of one pencil: centres on a line, all through two irrational points
+      out.family = "irrational-common-points";
+      // The common points are m +- h on the radical axis (offset m along the line), with h^2 = H
+      // odd and no square: h is irrational. Each factorisation H = f g (f < g) gives two
+      // circles through both points: centres m -+ (g - f) / 2, radius (f + g) / 2.
+      static constexpr std::array<int, 6> kSquaredHalfChords{15, 21, 45, 63, 105, 165};
+      const int h2 = kSquaredHalfChords[static_cast<std::size_t>(b.pick(0, 5))];
+      std::vector<std::array<int, 2>> pencil;  // (centre's offset from m, radius)
+      for (int f = 1; f * f < h2; f += 2) {
+        if (h2 % f != 0) continue;
+        const int g = h2 / f;
+        pencil.push_back({(g - f) / 2, (f + g) / 2});
+        pencil.push_back({-(g - f) / 2, (f + g) / 2});
+      }
+      std::shuffle(pencil.begin(), pencil.end(), b.rng());
+      pencil.resize(static_cast<std::size_t>(b.pick(3, std::min(8, static_cast<int>(pencil.size())))));
+      // Along a triple's direction (a, b) of length c: lengths scale by c, and stay exact.
+      double c = 0.0;
+      const Vec2 along = b.triple_vector(b.pick(0, 15), unit, &c);
+      const Vec2 across(-along.y(), along.x());
+      const int m = b.pick(-3, 3);
+      const double root = std::floor(std::sqrt(static_cast<double>(h2)));  // just inside the chord
+      for (const auto& [q, r] : pencil) {
+        b.add(st, along * static_cast<double>(m + q), r * c);
+        specials.push_back(along * static_cast<double>(m + q + r));
+        specials.push_back(along * static_cast<double>(m + q - r));
+      }
+      specials.push_back(along * static_cast<double>(m));
+      specials.push_back(along * static_cast<double>(m) + across * root);
+      specials.push_back(along * static_cast<double>(m) - across * root);
+      if (b.coin()) {  // a disk off the line, so that the triangulation is two-dimensional
+        const int k = b.pick(2, 6) * (b.coin() ? 1 : -1);
+        b.add(st, along * static_cast<double>(m + b.pick(-2, 2)) + across * static_cast<double>(k),
+              (std::abs(k) + b.pick(-1, 2)) * c);
+      }
       break;
     }
     default: {  // two tangent disks and a third through the tangency point

@@ -16,9 +16,9 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -328,6 +328,195 @@ bool on_power_circle(const Delaunay& dt, Delaunay::Face_handle f, const Delaunay
   return dt.side_of_oriented_circle(f, p) == CGAL::ON_ORIENTED_BOUNDARY;
 }
 
+// The stations at the ends of a triangulation edge, as CGAL reports it.
+template <class Triangulation>
+std::pair<int, int> stations_of(const typename Triangulation::Edge& e) {
+  return {e.first->vertex(Triangulation::ccw(e.second))->info(), e.first->vertex(Triangulation::cw(e.second))->info()};
+}
+
+// Each finite edge with its key (lower station << 32 | higher station), sorted by the key.
+template <class Triangulation>
+using KeyedEdges = std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>>;
+
+// The finite edges in a canonical order and direction (lower station first). CGAL reports each
+// edge from the face of lower address, so its own order and direction depend on the memory
+// layout, and with them the portals' numbering and the last bits of their ends.
+// Each pair of stations has at most one edge: sorted by the pair (lower station, then higher),
+// read once per edge. Placed by buckets of the lower station (two passes, linear time, no
+// second buffer), then sorted within each bucket (the few edges of one vertex).
+template <class Triangulation>
+KeyedEdges<Triangulation> canonical_edges(const Triangulation& rt, std::size_t station_count) {
+  auto key_of = [&](const typename Triangulation::Edge& e) {
+    const auto [a, b] = stations_of<Triangulation>(e);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
+           static_cast<std::uint32_t>(std::max(a, b));
+  };
+  std::vector<std::size_t> bucket(station_count + 1, 0);
+  for (const typename Triangulation::Edge& e : rt.finite_edges()) ++bucket[(key_of(e) >> 32) + 1];
+  for (std::size_t k = 0; k < station_count; ++k) bucket[k + 1] += bucket[k];
+  KeyedEdges<Triangulation> keyed(bucket.back());
+  {
+    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
+      const std::uint64_t key = key_of(e);
+      keyed[fill[key >> 32]++] = {key, e};
+    }
+  }
+  for (std::size_t k = 0; k < station_count; ++k) {
+    std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k]),
+              keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k + 1]),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+  }
+  return keyed;
+}
+
+// The power vertex of each finite face (by its index), and the class of faces with the same
+// power vertex (four or more sites on one power circle), named by its first face. Only the
+// class's first face is classified (classify_power_vertices).
+struct PowerVertices {
+  std::vector<EdgeEnd> face_end;
+  std::vector<int> face_class;
+};
+
+// Numbers the finite faces and computes their power vertices, grouped by CGAL's exact
+// predicate. Empty below dimension 2.
+template <class Triangulation>
+PowerVertices shared_power_vertices(const Triangulation& rt, const KeyedEdges<Triangulation>& keyed,
+                                    const std::vector<Disk>& disks) {
+  PowerVertices out;
+  if (rt.dimension() != 2) return out;
+  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& {
+    return disks[static_cast<std::size_t>(v->info())];
+  };
+  std::vector<EdgeEnd>& face_end = out.face_end;
+  std::vector<double> vertex_error;
+  face_end.reserve(rt.number_of_faces());
+  vertex_error.reserve(rt.number_of_faces());
+  for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
+    f->info().index = static_cast<int>(face_end.size());
+    EdgeEnd e;
+    const Disk& a = disk_of(f->vertex(0));
+    const Disk& b = disk_of(f->vertex(1));
+    const Disk& c = disk_of(f->vertex(2));
+    e.point = power_vertex(a, b, c);
+    face_end.push_back(e);
+    vertex_error.push_back(power_vertex_error(a, b, c));
+  }
+  DisjointSets same_vertex(face_end.size());
+  for (const auto& [key, e] : keyed) {
+    const typename Triangulation::Face_handle f = e.first;
+    const typename Triangulation::Face_handle g = f->neighbor(e.second);
+    if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
+    // Faces with one power vertex compute it to a few ulps of the same point: the exact
+    // predicate is asked only where the computed vertices are that close.
+    const auto kf = static_cast<std::size_t>(f->info().index);
+    const auto kg = static_cast<std::size_t>(g->info().index);
+    const Vec2 gap = face_end[kf].point - face_end[kg].point;
+    const double reach = vertex_error[kf] + vertex_error[kg];
+    if (std::abs(gap.x()) > reach || std::abs(gap.y()) > reach) continue;
+    const auto& opposite = g->vertex(g->index(f))->point();
+    if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
+  }
+  std::vector<double>().swap(vertex_error);
+  // Each class is represented by its first face (the order of the faces does not depend on
+  // memory addresses; the order in which the edges joined them does).
+  out.face_class.resize(face_end.size());
+  std::vector<int> first_of_root(face_end.size(), -1);
+  for (std::size_t k = 0; k < face_end.size(); ++k) {
+    int& first = first_of_root[static_cast<std::size_t>(same_vertex.find(static_cast<int>(k)))];
+    if (first < 0) first = static_cast<int>(k);
+    out.face_class[k] = first;
+  }
+  return out;
+}
+
+// Whether each class's power vertex lies inside, on or outside its disks, decided exactly once
+// per class (on its first face).
+template <class Triangulation>
+void classify_power_vertices(const Triangulation& rt, const std::vector<Disk>& disks, PowerVertices& vertices) {
+  if (rt.dimension() != 2) return;
+  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& {
+    return disks[static_cast<std::size_t>(v->info())];
+  };
+  for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
+    const auto k = static_cast<std::size_t>(f->info().index);
+    if (vertices.face_class[k] != static_cast<int>(k)) continue;
+    EdgeEnd& e = vertices.face_end[k];
+    e.bounded = true;
+    const int side = power_vertex_side(disk_of(f->vertex(0)), disk_of(f->vertex(1)), disk_of(f->vertex(2)));
+    e.inside = side < 0;
+    e.on = side == 0;
+  }
+}
+
+// Whether site v lies between its neighbours u and w on their line, its power circle through
+// theirs (the three lifted points collinear): then v's power cell lies on the common radical
+// axis of u and w and has no interior. Exact (CGAL's filtered predicates).
+bool between_on_common_axis(const Regular& rt, Regular::Vertex_handle u, Regular::Vertex_handle v,
+                            Regular::Vertex_handle w) {
+  return rt.orientation(u->point(), v->point(), w->point()) == CGAL::COLLINEAR &&
+         rt.collinear_between(u->point(), v->point(), w->point()) &&
+         rt.power_test(u->point(), w->point(), v->point()) == CGAL::ON_ORIENTED_BOUNDARY;
+}
+
+// Removes the sites whose power cell is a segment (or a ray) of a radical axis shared with two
+// neighbours: circles of one pencil, with collinear centres, all through the same two points
+// or none. Such a disk is covered by the others (its cell has no interior), but kept, its
+// portals with either neighbour would each compute the pencil's common points on their own (a
+// few ulps apart where the points are irrational) and cross or leave slivers in the
+// navigation mesh. Without it the neighbours meet in one portal, their common chord.
+// In dimension 2 such a site lies on an edge of the lifted lower hull, so the faces on either
+// side of it share one power vertex: only the sites of faces in a class of several are tried.
+// True when a site was removed (the faces and their numbering are then stale).
+bool remove_cells_on_a_radical_axis(Regular& rt, const PowerVertices& vertices) {
+  if (rt.dimension() < 1) return false;
+  std::vector<Regular::Vertex_handle> candidates;
+  if (rt.dimension() == 1) {
+    for (Regular::Vertex_handle v : rt.finite_vertex_handles()) candidates.push_back(v);
+  } else {
+    const std::vector<int>& face_class = vertices.face_class;
+    bool any = false;
+    for (std::size_t k = 0; k < face_class.size() && !any; ++k) any = face_class[k] != static_cast<int>(k);
+    if (!any) return false;
+    std::vector<char> in_shared_class(face_class.size(), 0);
+    for (std::size_t k = 0; k < face_class.size(); ++k) {
+      const auto first = static_cast<std::size_t>(face_class[k]);
+      if (first != k) in_shared_class[k] = in_shared_class[first] = 1;
+    }
+    for (Regular::Face_handle f : rt.finite_face_handles()) {
+      if (in_shared_class[static_cast<std::size_t>(f->info().index)] == 0) continue;
+      for (int i = 0; i < 3; ++i) candidates.push_back(f->vertex(i));
+    }
+    std::sort(candidates.begin(), candidates.end(), [](auto x, auto y) { return x->info() < y->info(); });
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  }
+  std::vector<Regular::Vertex_handle> flat;
+  std::vector<Regular::Vertex_handle> around;
+  for (Regular::Vertex_handle v : candidates) {
+    around.clear();
+    Regular::Vertex_circulator vc = rt.incident_vertices(v);
+    const Regular::Vertex_circulator done = vc;
+    if (vc == nullptr) continue;
+    do {
+      if (!rt.is_infinite(vc)) around.push_back(vc);
+    } while (++vc != done);
+    bool is_flat = false;
+    for (std::size_t i = 0; i < around.size() && !is_flat; ++i) {
+      for (std::size_t j = i + 1; j < around.size() && !is_flat; ++j) {
+        is_flat = between_on_common_axis(rt, around[i], v, around[j]);
+      }
+    }
+    if (is_flat) flat.push_back(v);
+  }
+  // In the order of their stations, as the removals of contained disks.
+  std::sort(flat.begin(), flat.end(), [](auto x, auto y) { return x->info() < y->info(); });
+  for (Regular::Vertex_handle v : flat) rt.remove(v);
+  return !flat.empty();
+}
+bool remove_cells_on_a_radical_axis(Delaunay&, const PowerVertices&) {
+  return false;  // equal radii: three collinear sites never share a radical axis
+}
+
 // The portals, rows and cells of `out` (whose disks and representatives are set) from the
 // triangulation `Regular` or, for equal radii, `Delaunay`.
 template <class Triangulation>
@@ -390,94 +579,15 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
     }
   }
 
-  // Edges in a canonical order and direction (lower station first). CGAL reports each edge
-  // from the face of lower address, so its own order and direction depend on the memory
-  // layout, and with them the portals' numbering and the last bits of their ends.
-  auto stations_of = [](const typename Triangulation::Edge& e) {
-    return std::make_pair(e.first->vertex(Triangulation::ccw(e.second))->info(),
-                          e.first->vertex(Triangulation::cw(e.second))->info());
-  };
-  // Each pair of stations has at most one edge: sorted by the pair (lower station, then
-  // higher), read once per edge. Placed by buckets of the lower station (two passes, linear
-  // time, no second buffer), then sorted within each bucket (the few edges of one vertex).
-  auto key_of = [&](const typename Triangulation::Edge& e) {
-    const auto [a, b] = stations_of(e);
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
-           static_cast<std::uint32_t>(std::max(a, b));
-  };
-  std::vector<std::size_t> bucket(disks.size() + 1, 0);
-  for (const typename Triangulation::Edge& e : rt.finite_edges()) ++bucket[(key_of(e) >> 32) + 1];
-  for (std::size_t k = 0; k < disks.size(); ++k) bucket[k + 1] += bucket[k];
-  std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>> keyed(bucket.back());
-  {
-    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
-    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
-      const std::uint64_t key = key_of(e);
-      keyed[fill[key >> 32]++] = {key, e};
-    }
+  KeyedEdges<Triangulation> keyed = canonical_edges(rt, disks.size());
+  PowerVertices vertices = shared_power_vertices(rt, keyed, disks);
+  if (remove_cells_on_a_radical_axis(rt, vertices)) {
+    keyed = canonical_edges(rt, disks.size());
+    vertices = shared_power_vertices(rt, keyed, disks);
   }
-  for (std::size_t k = 0; k < disks.size(); ++k) {
-    std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k]),
-              keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k + 1]),
-              [](const auto& x, const auto& y) { return x.first < y.first; });
-  }
-  std::vector<std::size_t>().swap(bucket);
-  // Power vertices, once per class of faces with the same power vertex (four or more sites on
-  // one power circle: CGAL's exact predicate), each classified exactly.
-  std::vector<EdgeEnd> face_end;
-  std::vector<double> vertex_error;
-  std::vector<int> face_class;
-  if (rt.dimension() == 2) {
-    face_end.reserve(rt.number_of_faces());
-    vertex_error.reserve(rt.number_of_faces());
-    for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
-      f->info().index = static_cast<int>(face_end.size());
-      EdgeEnd e;
-      const Disk& a = disk_of(f->vertex(0));
-      const Disk& b = disk_of(f->vertex(1));
-      const Disk& c = disk_of(f->vertex(2));
-      e.point = power_vertex(a, b, c);
-      face_end.push_back(e);
-      vertex_error.push_back(power_vertex_error(a, b, c));
-    }
-    DisjointSets same_vertex(face_end.size());
-    for (const auto& [key, e] : keyed) {
-      const typename Triangulation::Face_handle f = e.first;
-      const typename Triangulation::Face_handle g = f->neighbor(e.second);
-      if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
-      // Faces with one power vertex compute it to a few ulps of the same point: the exact
-      // predicate is asked only where the computed vertices are that close.
-      const auto kf = static_cast<std::size_t>(f->info().index);
-      const auto kg = static_cast<std::size_t>(g->info().index);
-      const Vec2 gap = face_end[kf].point - face_end[kg].point;
-      const double reach = vertex_error[kf] + vertex_error[kg];
-      if (std::abs(gap.x()) > reach || std::abs(gap.y()) > reach) continue;
-      const auto& opposite = g->vertex(g->index(f))->point();
-      if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
-    }
-    std::vector<double>().swap(vertex_error);
-    // Each class is represented by its first face (the order of the faces does not depend on
-    // memory addresses; the order in which the edges joined them does).
-    face_class.resize(face_end.size());
-    std::vector<int> first_of_root(face_end.size(), -1);
-    for (std::size_t k = 0; k < face_end.size(); ++k) {
-      int& first = first_of_root[static_cast<std::size_t>(same_vertex.find(static_cast<int>(k)))];
-      if (first < 0) first = static_cast<int>(k);
-      face_class[k] = first;
-    }
-    for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
-      const auto k = static_cast<std::size_t>(f->info().index);
-      if (face_class[k] != static_cast<int>(k)) continue;
-      EdgeEnd& e = face_end[k];
-      e.bounded = true;
-      const Disk& a = disk_of(f->vertex(0));
-      const Disk& b = disk_of(f->vertex(1));
-      const Disk& c = disk_of(f->vertex(2));
-      const int side = power_vertex_side(a, b, c);
-      e.inside = side < 0;
-      e.on = side == 0;
-    }
-  }
+  classify_power_vertices(rt, disks, vertices);
+  const std::vector<EdgeEnd>& face_end = vertices.face_end;
+  const std::vector<int>& face_class = vertices.face_class;
   auto end_of = [&](typename Triangulation::Face_handle f) {
     return rt.is_infinite(f)
                ? EdgeEnd{}
@@ -489,7 +599,7 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
   for (const auto& [key, e] : keyed) {
     const typename Triangulation::Face_handle f = e.first;
     const int i = e.second;
-    auto [a, b] = stations_of(e);
+    auto [a, b] = stations_of<Triangulation>(e);
     EdgeEnd left_end;
     EdgeEnd right_end;
     if (rt.dimension() == 2) {

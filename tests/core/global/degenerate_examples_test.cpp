@@ -88,6 +88,24 @@ TEST(DegenerateExamples, CirclesThroughOnePointNeverGiveAnUncoveredPath) {
   expect_all_methods(sc, PlanStatus::Planned, 650.0 + std::sqrt(282500.0));
 }
 
+TEST(DegenerateExamples, CirclesOfOnePencilThroughIrrationalPoints) {
+  // (0,0) r 4, (3,0) r 2 and (7,0) r 4 all pass through (3.5, +-sqrt(3.75)) (the second lies in
+  // the union of the others). Along y = 1 the first covers |x| <= sqrt 15, the third
+  // |x - 7| <= sqrt 15: the segment (-2, 1) -> (8, 1) is covered, length 10.
+  const std::vector<Vec2> line{{0, 0}, {3, 0}, {7, 0}};
+  expect_all_methods(scenario(line, {4, 2, 4}, {-2, 1}, {8, 1}), PlanStatus::Planned, 10.0);
+  // Along y = 3.4 the first covers |x| <= sqrt(4.44) < 3.5 and the third 7 - x <= sqrt(4.44):
+  // the path crosses x = 3.5 on the common chord, bending at its upper end (3.5, sqrt 3.75),
+  // 5.5 from either end in x.
+  const double bend = 2.0 * std::sqrt(5.5 * 5.5 + std::pow(3.4 - std::sqrt(3.75), 2));
+  expect_all_methods(scenario(line, {4, 2, 4}, {-2, 3.4}, {9, 3.4}), PlanStatus::Planned, bend);
+  // A fourth disk (3.5, -6) r 3 below the line makes the triangulation two-dimensional and
+  // adds nothing above it.
+  const std::vector<Vec2> planar{{0, 0}, {3, 0}, {7, 0}, {3.5, -6}};
+  expect_all_methods(scenario(planar, {4, 2, 4, 3}, {-2, 1}, {8, 1}), PlanStatus::Planned, 10.0);
+  expect_all_methods(scenario(planar, {4, 2, 4, 3}, {-2, 3.4}, {9, 3.4}), PlanStatus::Planned, bend);
+}
+
 TEST(DegenerateExamples, LensThinnerThanTheToleranceKeepsItsLength) {
   // r 500 at 0 and at d = 1000 - 2^-22 (an overlap of 2.4e-7 m, below the 1e-6 m slack): the
   // lens's corners are (d/2, +-h), h = sqrt(500^2 - (d/2)^2) ~ 1.09 cm, and the path from
