@@ -20,6 +20,8 @@ function(cellfly_test_suite dir)
 endfunction()
 
 cellfly_test_suite(geometry cellfly::geometry)
+# A few of the decomposition's internal pieces (geometry/src/decomposition/*.hpp) are checked too.
+target_include_directories(test_geometry PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 cellfly_test_suite(core cellfly::core)
 # The core tests also check a few of the library's internal pieces (core/src/global/*.hpp).
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

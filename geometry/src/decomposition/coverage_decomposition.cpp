@@ -1,13 +1,10 @@
-// The only translation unit of the decomposition that sees CGAL: a regular triangulation with
-// exact predicates gives the power diagram's adjacency (a Delaunay triangulation where every
-// radius is the same); everything else is double arithmetic.
+// The decomposition from CGAL's regular triangulation with exact predicates, which gives the
+// power diagram's adjacency (a Delaunay triangulation where every radius is the same). The other
+// exact decisions take their signs from polynomial_sign.hpp; the constructions are in double.
 #include "cellfly/geometry/coverage_decomposition.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/FPU.h>
-#include <CGAL/Interval_nt.h>
-#include <CGAL/Mpzf.h>
 #include <CGAL/Regular_triangulation_2.h>
 #include <CGAL/Regular_triangulation_face_base_2.h>
 #include <CGAL/Regular_triangulation_vertex_base_2.h>
@@ -16,9 +13,9 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -29,6 +26,8 @@
 #include "cellfly/geometry/circle_intersection.hpp"
 #include "cellfly/geometry/disjoint_sets.hpp"
 #include "cellfly/geometry/huge_pages.hpp"
+#include "polynomial_sign.hpp"
+#include "power_vertex_side.hpp"
 
 namespace cellfly::geometry {
 
@@ -145,81 +144,6 @@ double power_vertex_error(const Disk& a, const Disk& b, const Disk& c) {
                    : std::numeric_limits<double>::infinity();
 }
 
-// A bound on the magnitudes a polynomial's evaluation passes through: every operation on the
-// absolute values, with subtraction as addition. Evaluated in double, a polynomial of a dozen
-// operations errs by less than 1e-13 of this. The double value is carried along in the same pass.
-struct Magnitude {
-  double value = 0.0;
-  double v = 0.0;
-  explicit Magnitude(double x = 0.0) : value(x), v(std::abs(x)) {}
-  Magnitude(double x, double m) : value(x), v(m) {}
-  friend Magnitude operator+(Magnitude a, Magnitude b) { return {a.value + b.value, a.v + b.v}; }
-  friend Magnitude operator-(Magnitude a, Magnitude b) { return {a.value - b.value, a.v + b.v}; }
-  friend Magnitude operator*(Magnitude a, Magnitude b) { return {a.value * b.value, a.v * b.v}; }
-};
-
-// x - y in NT. The magnitude bound starts from the rounded difference itself rather than from
-// |x| + |y|: the subtraction's relative error is one more operation's, which the bound's
-// factor covers, and far from the origin |x| + |y| would swamp every local difference.
-template <class NT>
-NT difference(double x, double y) {
-  return NT(x) - NT(y);
-}
-template <>
-Magnitude difference<Magnitude>(double x, double y) {
-  return Magnitude(x - y);
-}
-
-// 4 |power of the power vertex of (a, b, c)|^2-scaled: |N|^2 - 4 ra^2 det^2, whose sign is
-// that of the power (N = 2 det (vertex - a)); a polynomial in the input doubles.
-// The weights w are the radii squared as the triangulation has them (r * r rounded to nearest),
-// computed by the caller outside any rounding-mode scope.
-template <class NT>
-NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c, const std::array<double, 3>& w) {
-  const NT ux = difference<NT>(b.center.x(), a.center.x());
-  const NT uy = difference<NT>(b.center.y(), a.center.y());
-  const NT vx = difference<NT>(c.center.x(), a.center.x());
-  const NT vy = difference<NT>(c.center.y(), a.center.y());
-  // The weights as the triangulation has them, so that this classification and the
-  // triangulation's grouping of faces speak of the same power diagram.
-  const NT ra2 = NT(w[0]);
-  const NT alpha = ux * ux + uy * uy + ra2 - NT(w[1]);
-  const NT beta = vx * vx + vy * vy + ra2 - NT(w[2]);
-  const NT det = ux * vy - uy * vx;
-  const NT nx = alpha * vy - beta * uy;
-  const NT ny = beta * ux - alpha * vx;
-  return nx * nx + ny * ny - NT(4) * ra2 * det * det;
-}
-
-// The sign of a polynomial fn(NT) in the input doubles: double arithmetic where it decides
-// (|value| above 1e-13 of the magnitude bound), else intervals, else exact (Mpzf).
-template <class Fn>
-int polynomial_sign(const Fn& fn) {
-  const Magnitude m = fn(Magnitude(0.0));
-  const double value = m.value;
-  const double bound = 1e-13 * m.v;
-  if (std::isfinite(bound) && bound > 1e-290) {
-    if (value > bound) return 1;
-    if (value < -bound) return -1;
-  }
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    const CGAL::Interval_nt_advanced v = fn(CGAL::Interval_nt_advanced(0));
-    if (v.inf() > 0.0) return 1;
-    if (v.sup() < 0.0) return -1;
-  }
-  return CGAL::sign(fn(CGAL::Mpzf(0)));
-}
-
-// The exact side of the power vertex of three disks: -1 inside them, 0 on their three circles
-// (a point they all pass through), +1 outside.
-int power_vertex_side(const Disk& a, const Disk& b, const Disk& c) {
-  // Squared here, in round-to-nearest: inside polynomial_sign's interval stage the rounding
-  // mode is upward, and r * r there would be another weight.
-  const std::array<double, 3> w{a.radius * a.radius, b.radius * b.radius, c.radius * c.radius};
-  return polynomial_sign([&](auto zero) { return scaled_vertex_power<decltype(zero)>(a, b, c, w); });
-}
-
 // One end of a power edge: none (the edge is unbounded that way), or a power vertex inside
 // the disks, on their circles (a corner where three or more circles meet), or outside them.
 // The decision is exact and made once per class of faces with the same power vertex, so every
@@ -310,7 +234,8 @@ namespace {
 // Whether disk a lies in disk b (|ca - cb| + ra <= rb), exactly: intervals, then Mpzf.
 bool disk_inside(const Disk& a, const Disk& b) {
   if (a.radius > b.radius) return false;
-  return polynomial_sign([&](auto zero) {
+  using exact_sign::difference;
+  return exact_sign::polynomial_sign([&](auto zero) {
            using NT = decltype(zero);
            const NT dx = difference<NT>(a.center.x(), b.center.x());
            const NT dy = difference<NT>(a.center.y(), b.center.y());
