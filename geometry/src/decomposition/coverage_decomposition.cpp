@@ -442,85 +442,86 @@ bool remove_cells_on_a_radical_axis(Delaunay&, const PowerVertices&) {
   return false;  // equal radii: three collinear sites never share a radical axis
 }
 
-// The portals, rows and cells of `out` (whose disks and representatives are set) from the
-// triangulation `Regular` or, for equal radii, `Delaunay`.
+// Inserts a site for each station that is its own representative (duplicates share one).
+// Returns the number of sites.
 template <class Triangulation>
-void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
+std::size_t insert_sites(const std::vector<Disk>& disks, const std::vector<int>& representative, Triangulation& rt) {
   const Triangulation* const kind = nullptr;
   std::vector<std::pair<decltype(site_of(disks.front(), kind)), int>> sites;
   sites.reserve(disks.size());
   for (std::size_t i = 0; i < disks.size(); ++i) {
-    if (out.representative[i] != static_cast<int>(i)) continue;
+    if (representative[i] != static_cast<int>(i)) continue;
     sites.emplace_back(site_of(disks[i], kind), static_cast<int>(i));
   }
-  Triangulation rt;
   rt.insert(sites.begin(), sites.end());
-  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& {
-    return disks[static_cast<std::size_t>(v->info())];
-  };
-  // A disk inside a neighbour's (touching it or not) adds nothing to the coverage, but a cell
-  // of it that only touches its neighbours (internal tangency: a single point) would split
-  // the cells around it: it is left out, its neighbour standing for it.
-  if (rt.dimension() >= 1 && !std::is_same_v<Triangulation, Delaunay>) {
-    // The edges in the order of their stations: CGAL's order follows memory addresses, and
-    // the order of the removals below decides how a hole with co-circular sites is filled.
-    using Vertex = typename Triangulation::Vertex_handle;
-    std::vector<std::pair<Vertex, Vertex>> edges;
-    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
-      Vertex u = e.first->vertex(Triangulation::ccw(e.second));
-      Vertex w = e.first->vertex(Triangulation::cw(e.second));
-      if (u->info() > w->info()) std::swap(u, w);
-      edges.emplace_back(u, w);
-    }
-    std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) {
-      return std::pair{x.first->info(), x.second->info()} < std::pair{y.first->info(), y.second->info()};
-    });
-    std::vector<std::pair<Vertex, int>> inside;
-    std::vector<char> marked(disks.size(), 0);
-    for (const auto& [u, w] : edges) {
-      // Every contained disk is marked: a chain of containers ends at a disk that is in none,
-      // as equal disks have one representative already.
-      for (const auto& [in, around] : {std::pair{u, w}, std::pair{w, u}}) {
-        if (marked[static_cast<std::size_t>(in->info())] != 0) continue;
-        if (disk_inside(disk_of(in), disk_of(around))) {
-          marked[static_cast<std::size_t>(in->info())] = 1;
-          inside.emplace_back(in, around->info());
-        }
-      }
-    }
-    for (const auto& [v, container] : inside) out.representative[static_cast<std::size_t>(v->info())] = container;
-    for (const auto& [v, container] : inside) {
-      int rep = container;
-      for (std::size_t guard = 0; marked[static_cast<std::size_t>(rep)] != 0 && guard < inside.size(); ++guard) {
-        rep = out.representative[static_cast<std::size_t>(rep)];
-      }
-      out.representative[static_cast<std::size_t>(v->info())] = rep;
-    }
-    std::sort(inside.begin(), inside.end(),
-              [](const auto& x, const auto& y) { return x.first->info() < y.first->info(); });
-    for (const auto& [v, container] : inside) {
-      (void)container;
-      rt.remove(v);
-    }
-  }
+  return sites.size();
+}
 
-  KeyedEdges<Triangulation> keyed = canonical_edges(rt, disks.size());
-  PowerVertices vertices = shared_power_vertices(rt, keyed, disks);
-  if (remove_cells_on_a_radical_axis(rt, vertices)) {
-    keyed = canonical_edges(rt, disks.size());
-    vertices = shared_power_vertices(rt, keyed, disks);
+// A disk inside a neighbour's (touching it or not) adds nothing to the coverage, but a cell of
+// it that only touches its neighbours (internal tangency: a single point) would split the cells
+// around it: it is left out, its neighbour standing for it (`representative`).
+void remove_disks_inside_neighbours(const std::vector<Disk>& disks, Regular& rt, std::vector<int>& representative) {
+  if (rt.dimension() < 1) return;
+  auto disk_of = [&](Regular::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
+  // The edges in the order of their stations: CGAL's order follows memory addresses, and the
+  // order of the removals below decides how a hole with co-circular sites is filled.
+  using Vertex = Regular::Vertex_handle;
+  std::vector<std::pair<Vertex, Vertex>> edges;
+  for (const Regular::Edge& e : rt.finite_edges()) {
+    Vertex u = e.first->vertex(Regular::ccw(e.second));
+    Vertex w = e.first->vertex(Regular::cw(e.second));
+    if (u->info() > w->info()) std::swap(u, w);
+    edges.emplace_back(u, w);
   }
-  classify_power_vertices(rt, disks, vertices);
-  const std::vector<EdgeEnd>& face_end = vertices.face_end;
-  const std::vector<int>& face_class = vertices.face_class;
+  std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) {
+    return std::pair{x.first->info(), x.second->info()} < std::pair{y.first->info(), y.second->info()};
+  });
+  std::vector<std::pair<Vertex, int>> inside;
+  std::vector<char> marked(disks.size(), 0);
+  for (const auto& [u, w] : edges) {
+    // Every contained disk is marked: a chain of containers ends at a disk that is in none, as
+    // equal disks have one representative already.
+    for (const auto& [in, around] : {std::pair{u, w}, std::pair{w, u}}) {
+      if (marked[static_cast<std::size_t>(in->info())] != 0) continue;
+      if (disk_inside(disk_of(in), disk_of(around))) {
+        marked[static_cast<std::size_t>(in->info())] = 1;
+        inside.emplace_back(in, around->info());
+      }
+    }
+  }
+  for (const auto& [v, container] : inside) representative[static_cast<std::size_t>(v->info())] = container;
+  for (const auto& [v, container] : inside) {
+    int rep = container;
+    for (std::size_t guard = 0; marked[static_cast<std::size_t>(rep)] != 0 && guard < inside.size(); ++guard) {
+      rep = representative[static_cast<std::size_t>(rep)];
+    }
+    representative[static_cast<std::size_t>(v->info())] = rep;
+  }
+  std::sort(inside.begin(), inside.end(),
+            [](const auto& x, const auto& y) { return x.first->info() < y.first->info(); });
+  for (const auto& [v, container] : inside) {
+    (void)container;
+    rt.remove(v);
+  }
+}
+void remove_disks_inside_neighbours(const std::vector<Disk>&, Delaunay&, std::vector<int>&) {
+  // equal radii: a disk lies inside another only as its duplicate, which has no site
+}
+
+// The portals of the triangulation's edges, in the canonical order of `keyed`, each recorded on
+// the two faces along its edge (FaceData::portal). Returns the neighbours whose power edge
+// misses their lens (no portal).
+template <class Triangulation>
+std::vector<std::pair<int, int>> add_portals(Triangulation& rt, const KeyedEdges<Triangulation>& keyed,
+                                             const PowerVertices& vertices, const std::vector<Disk>& disks,
+                                             std::size_t site_count, CoverageDecomposition& out) {
   auto end_of = [&](typename Triangulation::Face_handle f) {
-    return rt.is_infinite(f)
-               ? EdgeEnd{}
-               : face_end[static_cast<std::size_t>(face_class[static_cast<std::size_t>(f->info().index)])];
+    return rt.is_infinite(f) ? EdgeEnd{}
+                             : vertices.face_end[static_cast<std::size_t>(
+                                   vertices.face_class[static_cast<std::size_t>(f->info().index)])];
   };
-
-  reserve_in_huge_pages(out.portals, 3 * sites.size());
-  std::vector<std::pair<int, int>> without_portal;  // neighbours whose power edge misses their lens
+  reserve_in_huge_pages(out.portals, 3 * site_count);
+  std::vector<std::pair<int, int>> without_portal;
   for (const auto& [key, e] : keyed) {
     const typename Triangulation::Face_handle f = e.first;
     const int i = e.second;
@@ -548,12 +549,16 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       g->info().portal[static_cast<std::size_t>(g->index(f))] = index;
     }
   }
+  return without_portal;
+}
 
-  // Rows: each cell's portals counter-clockwise (the order of its edges around the vertex),
-  // gathered vertex by vertex into one list, then laid out cell by cell.
+// Rows: each cell's portals counter-clockwise (the order of its edges around the vertex),
+// gathered vertex by vertex into one list, then laid out cell by cell.
+template <class Triangulation>
+void lay_out_rows(const Triangulation& rt, std::size_t station_count, CoverageDecomposition& out) {
   std::vector<int> gathered;
   gathered.reserve(2 * out.portals.size());
-  std::vector<std::pair<int, int>> row_of(disks.size(), {0, 0});  // cell -> (first in gathered, count)
+  std::vector<std::pair<int, int>> row_of(station_count, {0, 0});  // cell -> (first in gathered, count)
   if (rt.dimension() == 2) {
     for (typename Triangulation::Vertex_handle v : rt.finite_vertex_handles()) {
       const auto first = static_cast<int>(gathered.size());
@@ -567,50 +572,54 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       row_of[static_cast<std::size_t>(v->info())] = {first, static_cast<int>(gathered.size()) - first};
     }
   } else {
-    std::vector<std::vector<int>> rows(disks.size());
+    std::vector<std::vector<int>> rows(station_count);
     for (std::size_t k = 0; k < out.portals.size(); ++k) {
       rows[static_cast<std::size_t>(out.portals[k].cell_a)].push_back(static_cast<int>(k));
       rows[static_cast<std::size_t>(out.portals[k].cell_b)].push_back(static_cast<int>(k));
     }
-    for (std::size_t c = 0; c < disks.size(); ++c) {
+    for (std::size_t c = 0; c < station_count; ++c) {
       row_of[c] = {static_cast<int>(gathered.size()), static_cast<int>(rows[c].size())};
       gathered.insert(gathered.end(), rows[c].begin(), rows[c].end());
     }
   }
-  out.portal_offsets.assign(disks.size() + 1, 0);
-  for (std::size_t c = 0; c < disks.size(); ++c) out.portal_offsets[c + 1] = out.portal_offsets[c] + row_of[c].second;
+  out.portal_offsets.assign(station_count + 1, 0);
+  for (std::size_t c = 0; c < station_count; ++c) out.portal_offsets[c + 1] = out.portal_offsets[c] + row_of[c].second;
   out.portal_ids.resize(static_cast<std::size_t>(out.portal_offsets.back()));
-  for (std::size_t c = 0; c < disks.size(); ++c) {
+  for (std::size_t c = 0; c < station_count; ++c) {
     std::copy_n(gathered.begin() + row_of[c].first, row_of[c].second, out.portal_ids.begin() + out.portal_offsets[c]);
   }
+}
 
-  // The union's components are those of the triangulation's edges between overlapping disks
-  // (the power diagram restricted to the union is connected where the union is): the portals
-  // must join the same stations, or a portal was lost.
-  {
-    DisjointSets by_portals(disks.size());
-    for (const Portal& p : out.portals) by_portals.join_into(p.cell_a, p.cell_b);
-    std::vector<char> has_portal(disks.size(), 0);
-    for (const Portal& p : out.portals)
-      has_portal[static_cast<std::size_t>(p.cell_a)] = has_portal[static_cast<std::size_t>(p.cell_b)] = 1;
-    for (const auto& [a, b] : without_portal) {  // the others are joined by their own portal
-      // A station without portals has an empty cell (its disk is covered by others) or is a
-      // whole disk touching none: no component of its own to compare.
-      if (has_portal[static_cast<std::size_t>(a)] == 0 || has_portal[static_cast<std::size_t>(b)] == 0) continue;
-      if (by_portals.find(a) != by_portals.find(b) &&
-          disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)])) {
-        throw std::logic_error("decompose_coverage: overlapping disks " + std::to_string(a) + " and " +
-                               std::to_string(b) + " share no chain of portals");
-      }
+// The union's components are those of the triangulation's edges between overlapping disks (the
+// power diagram restricted to the union is connected where the union is): the portals must join
+// the same stations, or a portal was lost. Throws std::logic_error if one was.
+void check_portals_join_overlapping_neighbours(const std::vector<Disk>& disks, const CoverageDecomposition& out,
+                                               const std::vector<std::pair<int, int>>& without_portal) {
+  DisjointSets by_portals(disks.size());
+  for (const Portal& p : out.portals) by_portals.join_into(p.cell_a, p.cell_b);
+  std::vector<char> has_portal(disks.size(), 0);
+  for (const Portal& p : out.portals)
+    has_portal[static_cast<std::size_t>(p.cell_a)] = has_portal[static_cast<std::size_t>(p.cell_b)] = 1;
+  for (const auto& [a, b] : without_portal) {  // the others are joined by their own portal
+    // A station without portals has an empty cell (its disk is covered by others) or is a whole
+    // disk touching none: no component of its own to compare.
+    if (has_portal[static_cast<std::size_t>(a)] == 0 || has_portal[static_cast<std::size_t>(b)] == 0) continue;
+    if (by_portals.find(a) != by_portals.find(b) &&
+        disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)])) {
+      throw std::logic_error("decompose_coverage: overlapping disks " + std::to_string(a) + " and " +
+                             std::to_string(b) + " share no chain of portals");
     }
   }
+}
 
-  // A cell without portals is either the whole disk (its centre beats every neighbour) or
-  // empty (the disk is covered by others).
+// Every site has a cell; one without portals is either the whole disk (its centre beats every
+// neighbour: isolated) or empty (the disk is covered by others).
+template <class Triangulation>
+void mark_cells(const Triangulation& rt, const std::vector<Disk>& disks, CoverageDecomposition& out) {
   for (typename Triangulation::Vertex_handle v : rt.finite_vertex_handles()) {
     const auto c = static_cast<std::size_t>(v->info());
     out.has_cell[c] = 1;
-    if (row_of[c].second > 0) continue;
+    if (out.portal_offsets[c + 1] > out.portal_offsets[c]) continue;
     const Disk& d = disks[c];
     bool beats_all = true;
     if (rt.dimension() >= 1) {
@@ -619,13 +628,33 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       if (vc != nullptr) {
         do {
           if (rt.is_infinite(vc)) continue;
-          const Disk& o = disk_of(vc);
+          const Disk& o = disks[static_cast<std::size_t>(vc->info())];
           if ((d.center - o.center).squaredNorm() - o.radius * o.radius <= -d.radius * d.radius) beats_all = false;
         } while (++vc != vdone);
       }
     }
     out.isolated[c] = beats_all ? 1 : 0;
   }
+}
+
+// The portals, rows and cells of `out` (whose disks and representatives are set) from the
+// triangulation `Regular` or, for equal radii, `Delaunay`.
+template <class Triangulation>
+void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
+  Triangulation rt;
+  const std::size_t site_count = insert_sites(disks, out.representative, rt);
+  remove_disks_inside_neighbours(disks, rt, out.representative);
+  KeyedEdges<Triangulation> keyed = canonical_edges(rt, disks.size());
+  PowerVertices vertices = shared_power_vertices(rt, keyed, disks);
+  if (remove_cells_on_a_radical_axis(rt, vertices)) {
+    keyed = canonical_edges(rt, disks.size());
+    vertices = shared_power_vertices(rt, keyed, disks);
+  }
+  classify_power_vertices(rt, disks, vertices);
+  const std::vector<std::pair<int, int>> without_portal = add_portals(rt, keyed, vertices, disks, site_count, out);
+  lay_out_rows(rt, disks.size(), out);
+  check_portals_join_overlapping_neighbours(disks, out, without_portal);
+  mark_cells(rt, disks, out);
 }
 
 }  // namespace
