@@ -91,11 +91,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const global::GlobalNetwork net(sc, options);
     const PlanResult r = net.query(sc.start, sc.goal);
     const std::string name = search == global::GlobalOptions::Search::Intervals ? "intervals" : "corners";
-    // A network that could not be built, or a query whose internal check failed, answers with
-    // the exact visibility method (counted in fallbacks): still checked below against the
-    // reference like every answer. Known to happen on circles through one irrational point,
-    // e.g. (0,0) r 4, (3,0) r 2, (7,0) r 4 with the interval search (an open defect, not a
-    // wrong answer); the property tests of the degenerate families require no fallback.
+    // A network that could not be built, or a query whose internal check failed, would answer
+    // with the exact visibility method (counted in fallbacks): a finding all the same.
+    if (net.degenerate()) fail(name + ": the network could not be built: " + net.degenerate_reason(), sc);
+    if (r.stats.fallbacks != 0) fail(name + ": fell back to visibility", sc);
     if (r.feasible() != reference.feasible()) {
       fail(name + ": " + std::string(to_string(r.status)) + " but visibility " +
                std::string(to_string(reference.status)),
