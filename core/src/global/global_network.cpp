@@ -61,13 +61,14 @@ GlobalNetwork::GlobalNetwork(const std::vector<Disk>& disks, UavParams uav, cons
     if (degenerate_reason_.empty()) degenerate_reason_ = "inconsistent decomposition";
     return;
   }
-  std::vector<Disk>().swap(disks_);  // the decomposition holds them, in the same order
 }
 
-const std::vector<Disk>& GlobalNetwork::all_disks() const { return degenerate() ? disks_ : dec_.disks; }
+const std::vector<Disk>& GlobalNetwork::all_disks() const { return disks_.empty() ? dec_.disks : disks_; }
 
 void GlobalNetwork::build(const GlobalOptions& options) {
   dec_ = geometry::decompose_coverage(disks_);
+  // The decomposition holds them, in the same order: no second copy while the rest is built.
+  std::vector<Disk>().swap(disks_);
   power_grid_ = BoxGrid(disk_boxes(dec_), tol_);
   component_ = components(dec_);
   if (options.search != GlobalOptions::Search::Intervals) {
