@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <queue>
 
 #include "cellfly/geometry/segment_disk.hpp"
@@ -13,11 +14,24 @@ namespace cellfly::geometry {
 
 namespace {
 
-// Parameter tolerance when joining the intervals of consecutive disks along a segment, at
-// least rounding. The intervals are those of the true circles, so two disks that overlap
-// only within tolerance (nearly tangent) leave a gap of up to their two slacks, which must
-// not split the union (disks_overlap counts them as touching).
+// Parameter tolerance when joining the intervals of consecutive disks along a segment: rounding
+// only. The intervals are those of the disks enlarged by their slack (tolerant_interval), so
+// two disks that overlap within tolerance (disks_overlap) already give overlapping intervals.
 constexpr double kParamTol = 1e-12;
+
+// The parameters s in [0, 1] where p + s (q - p) lies within slack(R) of the disk: the chord of
+// the circle of radius R + slack(R), or nothing. (segment_disk_interval gives the chord of the
+// true circle: measured along the segment, the stretch a grazing segment loses to a rounded
+// end point is that point's distance from the circle divided by the sine of the grazing angle,
+// which for a chord a few centimetres long near a corner at 1e6 m is many slacks.)
+std::optional<Interval> tolerant_interval(const Vec2& p, const Vec2& q, const Disk& d) {
+  const Vec2 f = q - p;
+  const LineCrossing cross = line_crossing(p - d.center, f, f.squaredNorm(), d.radius + slack(d.radius));
+  if (!cross.meets) return std::nullopt;
+  const Interval out{std::max(0.0, cross.lo), std::min(1.0, cross.hi)};
+  if (out.empty()) return std::nullopt;
+  return out;
+}
 
 // Marks of the disks already seen by the current query, one array per thread so that the
 // const queries stay safe to call concurrently.
@@ -215,11 +229,11 @@ bool DiskIndex::covers_segment(const Vec2& p, const Vec2& q) const {
       pending;
   double reach = 0.0;
   bool covered = false;
-  const double tol = std::max(kParamTol, 2.0 * slack(max_radius_) / (q - p).norm());
+  const double tol = kParamTol;
   walk_cells(p, q, [&](std::span<const int> cell_list, double s_exit) {
     for (int i : cell_list) {
       if (!seen.first_visit(i)) continue;
-      if (const auto in = segment_disk_interval(p, q, disks_[static_cast<std::size_t>(i)])) pending.push(*in);
+      if (const auto in = tolerant_interval(p, q, disks_[static_cast<std::size_t>(i)])) pending.push(*in);
     }
     while (!pending.empty() && pending.top().lo <= reach + tol) {
       reach = std::max(reach, pending.top().hi);

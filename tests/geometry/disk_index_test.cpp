@@ -12,11 +12,22 @@
 namespace cellfly::geometry {
 namespace {
 
-// Coverage of [0, 1] by every disk's interval, without the grid: the reference.
+// Coverage of [0, 1] by every disk's interval, without the grid: the reference. A point is
+// covered within tolerance when |x - c| <= R + slack(R): the roots of |p - c + s (q - p)|^2 =
+// (R + slack(R))^2 by the quadratic formula.
 bool brute_covers_segment(const std::vector<Disk>& disks, const Vec2& p, const Vec2& q) {
   std::vector<Interval> in;
+  const Vec2 f = q - p;
   for (const Disk& d : disks) {
-    if (auto i = segment_disk_interval(p, q, d)) in.push_back(*i);
+    const Vec2 m = p - d.center;
+    const double r = d.radius + slack(d.radius);
+    const double a = f.squaredNorm();
+    const double b = m.dot(f);
+    const double disc = b * b - a * (m.squaredNorm() - r * r);
+    if (disc < 0.0) continue;
+    const double lo = std::max(0.0, (-b - std::sqrt(disc)) / a);
+    const double hi = std::min(1.0, (-b + std::sqrt(disc)) / a);
+    if (lo <= hi) in.push_back({lo, hi});
   }
   std::sort(in.begin(), in.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
   double reach = 0.0;
@@ -57,6 +68,35 @@ TEST(DiskIndex, SegmentCoverageByHand) {
 TEST(DiskIndex, NearlyTangentDisksJoin) {
   EXPECT_TRUE(DiskIndex({{{0.0, 0.0}, 1.0}, {{2.0 + 1e-10, 0.0}, 1.0}}).covers_segment({-0.5, 0.0}, {2.5, 0.0}));
   EXPECT_FALSE(DiskIndex({{{0.0, 0.0}, 1.0}, {{2.001, 0.0}, 1.0}}).covers_segment({-0.5, 0.0}, {2.5, 0.0}));
+}
+
+// Coverage is decided across the segment (each point within its disk's slack), not along it.
+TEST(DiskIndex, SegmentCoverageMeasuresTheDistanceFromTheDisks) {
+  // A segment over the unit disk along y = 1 + e, |x| <= 1e-5: every point is between e and
+  // e + 5e-11 outside. Within the slack (2e-9 m for a unit disk) it is covered, like a point
+  // (`covers`); beyond, not.
+  const DiskIndex unit({{{0.0, 0.0}, 1.0}});
+  EXPECT_TRUE(unit.covers_segment({-1e-5, 1.0 + 1e-9}, {1e-5, 1.0 + 1e-9}));
+  EXPECT_TRUE(unit.covers({0.0, 1.0 + 1e-9}));
+  EXPECT_FALSE(unit.covers_segment({-1e-5, 1.0 + 4e-9}, {1e-5, 1.0 + 4e-9}));
+  EXPECT_FALSE(unit.covers({0.0, 1.0 + 4e-9}));
+  // A short chord of a large circle far from the origin, between points 2e-10 m outside it
+  // (rounding at 1e6 m is 1.2e-10 m): r 832 at (1e6, -1e6), a chord of 4 cm. Along y the
+  // true circle holds |x| <= sqrt(0.02^2 - 2 * 832 * 2e-10) = 0.02 - 8.3e-6 of it, so measured
+  // along the segment 8.3e-6 m of each end are outside, ten times the slack (8.3e-7 m),
+  // while no point is more than 3e-10 m outside the disk (2e-10 plus the rounding of y).
+  const Vec2 c(1.0e6, -1.0e6);
+  const double r = 832.0;
+  const double half = 0.02;
+  const double y = std::sqrt(r * r - half * half) + 2e-10;
+  const DiskIndex big({{c, r}});
+  const Vec2 p = c + Vec2(-half, y);
+  const Vec2 q = c + Vec2(half, y);
+  EXPECT_TRUE(big.covers_segment(p, q));
+  EXPECT_TRUE(big.covers_segment(q, p));
+  // Moved out by twice the slack, it is not.
+  const Vec2 out(0.0, 2.0 * slack(r));
+  EXPECT_FALSE(big.covers_segment(p + out, q + out));
 }
 
 TEST(DiskIndex, SegmentCoverageMatchesBruteForce) {

@@ -7,7 +7,9 @@
 // point (Pythagorean triples), 3-8 circles of one pencil through two irrational points,
 // duplicates, circles through another's centre, collinear
 // centres, square and rhombic packings of exactly touching disks, 1 m disks next to 100 km
-// disks, start and goal on a boundary or at a tangency point, and offsets up to 1e6 m.
+// disks, chains of tangent disks of mixed radii with a larger disk just covering (or just
+// missing) a tangency point, start and goal on a boundary or at a tangency point, and offsets
+// up to 1e6 m.
 
 #include <algorithm>
 #include <array>
@@ -86,6 +88,7 @@ inline DegenerateCase degenerate_case(std::uint64_t seed, int index) {
   // A scale that is a power of two keeps every product exact.
   const double unit = std::ldexp(1.0, b.pick(-2, 6));
   std::vector<Vec2> specials;  // candidate start/goal points: boundary and tangency points
+  std::vector<Vec2> ends;      // a family's own start and goal, if it chooses them
   const int family = index % 12;
   switch (family) {
     case 0: {  // a tangent chain along a line with a triple's direction
@@ -247,6 +250,69 @@ inline DegenerateCase degenerate_case(std::uint64_t seed, int index) {
       }
       break;
     }
+    case 10: {  // a chain of tangent disks of mixed radii, a larger disk just past a tangency
+      // The motif of a visibility failure at 1e6 m: two disks touch at a point (a rational,
+      // usually no double) that a third, larger disk covers by less than a unit, so the passage
+      // is a sliver between the corners of its circle with the two, a few centimetres apart.
+      out.family = "tangent-lattice";
+      // One triple's length c for the whole chain (in its 8 orientations), every radius a
+      // multiple of c units: the tangency points are then lattice points (doubles), and a path
+      // through one stays exactly covered.
+      const int t = b.pick(0, 5);
+      const double c_unit = unit * detail::kTriples[static_cast<std::size_t>(t)][2];
+      const int n = b.pick(2, 4);
+      Vec2 c(0.0, 0.0);
+      int j = b.pick(1, 3);  // the radius in units of c_unit
+      b.add(st, c, c_unit * j);
+      // Whether a disk touches one of the disks but `skip` (externally or internally): a
+      // touching point made by accident is usually no double, and no double point would then
+      // lie in both disks, so such disks are drawn again.
+      auto touches = [&](const Vec2& at_centre, double radius, std::size_t skip) {
+        for (std::size_t i = 0; i < st.size(); ++i) {
+          if (i == skip) continue;
+          const double d2 = (st[i].position - at_centre).squaredNorm();
+          const double sum = st[i].radius + radius;
+          const double diff = st[i].radius - radius;
+          if (d2 == sum * sum || d2 == diff * diff) return true;
+        }
+        return false;
+      };
+      std::vector<Vec2> touching;
+      for (int i = 1; i < n; ++i) {
+        // The next centre along the triple's direction, k c units away: radius (k - j) c units;
+        // it touches its predecessor only.
+        int k = 0;
+        Vec2 step(0.0, 0.0);
+        for (int tries = 0; tries < 16; ++tries) {
+          k = j + b.pick(1, 3);
+          double len = 0.0;
+          step = b.triple_vector(t, unit * k, &len);
+          if (!touches(c + step, c_unit * (k - j), st.size() - 1)) break;
+        }
+        touching.push_back(c + step * static_cast<double>(j) / static_cast<double>(k));  // exact
+        c += step;
+        j = k - j;
+        b.add(st, c, c_unit * j);
+      }
+      // The cover: a lattice centre some units off a tangency point, its radius the distance
+      // rounded up to a unit (the point inside by less than a unit) or down (just outside).
+      const Vec2 at = touching[static_cast<std::size_t>(b.pick(0, static_cast<int>(touching.size()) - 1))];
+      const Vec2 centre = at + Vec2(unit * b.pick(-12, 12), unit * b.pick(-12, 12));
+      const double reach = (centre - at).norm() / unit;
+      // The cover and an extra disk touch no disk.
+      auto add_untouching = [&](const Vec2& at_centre, double radius) {
+        for (int tries = 0; tries < 16 && touches(at_centre, radius, st.size()); ++tries) radius += unit;
+        b.add(st, at_centre, radius);
+      };
+      add_untouching(centre, unit * std::max(1.0, b.pick(0, 3) == 0 ? std::floor(reach) : std::ceil(reach)));
+      if (b.coin()) add_untouching(centre + Vec2(unit * b.pick(-8, 8), unit * b.pick(-8, 8)), unit * b.pick(1, 6));
+      for (const Vec2& p : touching) specials.push_back(p);
+      // From the first disk of the chain to the last, so that the path crosses the tangencies.
+      ends = {st.front().position + Vec2(0.0, 0.5 * st.front().radius * (b.pick(0, 2) - 1)),
+              st[static_cast<std::size_t>(n - 1)].position +
+                  Vec2(0.5 * st[static_cast<std::size_t>(n - 1)].radius * (b.pick(0, 2) - 1), 0.0)};
+      break;
+    }
     default: {  // two tangent disks and a third through the tangency point
       out.family = "tangent-plus-through";
       double len = 0.0;
@@ -271,12 +337,12 @@ inline DegenerateCase degenerate_case(std::uint64_t seed, int index) {
     if (kind == 1) return s.position;
     return s.position + Vec2(0.5 * s.radius * (b.pick(0, 2) - 1), 0.25 * s.radius * (b.pick(0, 2) - 1));
   };
-  Vec2 start = endpoint();
-  Vec2 goal = endpoint();
+  Vec2 start = ends.empty() ? endpoint() : ends[0];
+  Vec2 goal = ends.empty() ? endpoint() : ends[1];
   for (int tries = 0; tries < 4 && start == goal; ++tries) goal = endpoint();
   // Offsets by integers up to 1e6 m keep everything exact (all values are multiples of 2^-2
-  // below 2^21, far inside the 53 bits).
-  const int shift = b.pick(0, 3);
+  // below 2^21, far inside the 53 bits). The tangent lattice is mostly at 1e6 m.
+  const int shift = family == 10 && b.coin() ? 3 : b.pick(0, 3);
   const Vec2 offset = shift == 0 ? Vec2(0.0, 0.0)
                                  : Vec2(b.pick(-1000, 1000) * (shift == 3 ? 1000.0 : 1.0),
                                         b.pick(-1000, 1000) * (shift == 3 ? 1000.0 : 1.0));

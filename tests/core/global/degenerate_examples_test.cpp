@@ -118,6 +118,48 @@ TEST(DegenerateExamples, LensThinnerThanTheToleranceKeepsItsLength) {
   expect_all_methods(sc, PlanStatus::Planned, static_cast<double>(expected));
 }
 
+// A corner of circles a and b (integer centres and radii, exact in long double): the one nearer
+// to `near`.
+Vec2 corner_near(const Vec2& ca, long double ra, const Vec2& cb, long double rb, const Vec2& near) {
+  const long double dx = cb.x() - ca.x();
+  const long double dy = cb.y() - ca.y();
+  const long double d2 = dx * dx + dy * dy;
+  const long double t = (d2 + ra * ra - rb * rb) / (2.0L * d2);  // the foot, along the centre line
+  const long double h = std::sqrt(ra * ra / d2 - t * t);         // the half-height over d
+  const long double fx = ca.x() + t * dx;
+  const long double fy = ca.y() + t * dy;
+  const Vec2 one(static_cast<double>(fx - h * dy), static_cast<double>(fy + h * dx));
+  const Vec2 two(static_cast<double>(fx + h * dy), static_cast<double>(fy - h * dx));
+  return (one - near).norm() < (two - near).norm() ? one : two;
+}
+
+TEST(DegenerateExamples, ShortChordNearATangencyAtAMillionMetres) {
+  // g3 (451, 529) r 64 and g5 (835, 17) r 576 touch at (489.4, 477.8) (centres 640 = 64 + 576
+  // apart), 1.97 m inside g6 (1283, 721) r 832. From (323, 977) in g4 to (451, -47) in g5 the
+  // optimum crosses there: it bends at the corners of circle g6 with g3 and with g5 near the
+  // tangency point, 4.0 cm apart, joined by a chord of g6 (g2 and g4 touch at (-253, 849)
+  // elsewhere). At 1e6 m the chord grazes g6 at 2.4e-5 rad and its rounded ends lie up to
+  // 1e-10 m off the circle: along the segment a tolerance of 2 slacks lost it, and visibility
+  // answered `disconnected`. The length from the corners (50 digits: 1051.69876858625906903509).
+  const std::vector<Vec2> centres{{-253, -111}, {323, 209}, {-317, 849}, {451, 529},
+                                  {195, 849},   {835, 17},  {1283, 721}, {131, -111}};
+  const std::vector<double> radii{448, 64, 64, 64, 448, 576, 832, 256};
+  const Vec2 start(323, 977);
+  const Vec2 goal(451, -47);
+  const Vec2 touch(489.4, 477.8);
+  const Vec2 a = corner_near(centres[3], 64, centres[6], 832, touch);
+  const Vec2 b = corner_near(centres[5], 576, centres[6], 832, touch);
+  const double length = (a - start).norm() + (b - a).norm() + (goal - b).norm();
+  EXPECT_NEAR(length, 1051.69876858625906903509, 1e-12 * length);
+  EXPECT_NEAR((b - a).norm(), 0.0401018656003906, 1e-12);
+  expect_all_methods(scenario(centres, radii, start, goal), PlanStatus::Planned, length);
+  // Where it was found: moved by (1e6, -1e6), every coordinate still an integer (exact).
+  const Vec2 offset(1.0e6, -1.0e6);
+  std::vector<Vec2> far = centres;
+  for (Vec2& c : far) c += offset;
+  expect_all_methods(scenario(far, radii, start + offset, goal + offset), PlanStatus::Planned, length);
+}
+
 TEST(DegenerateExamples, UnbuildableNetworksFallBackInsteadOfFailing) {
   // Whatever an internal check finds, a query answers and says so: no exception, and the
   // answer is the visibility method's.
