@@ -30,10 +30,12 @@ class DiskIndex {
   /// the tolerance (|p - c| < R - slack(R)).
   [[nodiscard]] bool strictly_inside_other(const Vec2& p, int skip_a, int skip_b) const;
 
-  /// Whether the closed segment pq lies in the union: the parameter intervals of the disks
-  /// along it (segment_disk_interval) cover [0, 1], gaps up to twice the largest disk's
-  /// slack allowed (disks that overlap within tolerance join). Walks the grid cells along pq
-  /// and stops at the first uncovered point.
+  /// Whether the closed segment pq lies in the union within tolerance: every point of it within
+  /// slack(R) of some disk (|x - c| <= R + slack(R), as `covers`), so the parameter intervals
+  /// of the disks enlarged by their slack cover [0, 1]. Measured across the segment, not along
+  /// it: a segment that grazes a circle near an end point rounded a few ulps outside it stays
+  /// covered, and disks that overlap within tolerance (disks_overlap) join. Walks the grid
+  /// cells along pq and stops at the first uncovered point.
   [[nodiscard]] bool covers_segment(const Vec2& p, const Vec2& q) const;
 
   /// The disks whose closed interior meets the segment pq, in no particular order.
