@@ -1,13 +1,10 @@
-// The only translation unit of the decomposition that sees CGAL: a regular triangulation with
-// exact predicates gives the power diagram's adjacency (a Delaunay triangulation where every
-// radius is the same); everything else is double arithmetic.
+// The decomposition from CGAL's regular triangulation with exact predicates, which gives the
+// power diagram's adjacency (a Delaunay triangulation where every radius is the same). The other
+// exact decisions take their signs from polynomial_sign.hpp; the constructions are in double.
 #include "cellfly/geometry/coverage_decomposition.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/FPU.h>
-#include <CGAL/Interval_nt.h>
-#include <CGAL/Mpzf.h>
 #include <CGAL/Regular_triangulation_2.h>
 #include <CGAL/Regular_triangulation_face_base_2.h>
 #include <CGAL/Regular_triangulation_vertex_base_2.h>
@@ -29,6 +26,8 @@
 #include "cellfly/geometry/circle_intersection.hpp"
 #include "cellfly/geometry/disjoint_sets.hpp"
 #include "cellfly/geometry/huge_pages.hpp"
+#include "polynomial_sign.hpp"
+#include "power_vertex_side.hpp"
 
 namespace cellfly::geometry {
 
@@ -145,81 +144,6 @@ double power_vertex_error(const Disk& a, const Disk& b, const Disk& c) {
                    : std::numeric_limits<double>::infinity();
 }
 
-// A bound on the magnitudes a polynomial's evaluation passes through: every operation on the
-// absolute values, with subtraction as addition. Evaluated in double, a polynomial of a dozen
-// operations errs by less than 1e-13 of this. The double value is carried along in the same pass.
-struct Magnitude {
-  double value = 0.0;
-  double v = 0.0;
-  explicit Magnitude(double x = 0.0) : value(x), v(std::abs(x)) {}
-  Magnitude(double x, double m) : value(x), v(m) {}
-  friend Magnitude operator+(Magnitude a, Magnitude b) { return {a.value + b.value, a.v + b.v}; }
-  friend Magnitude operator-(Magnitude a, Magnitude b) { return {a.value - b.value, a.v + b.v}; }
-  friend Magnitude operator*(Magnitude a, Magnitude b) { return {a.value * b.value, a.v * b.v}; }
-};
-
-// x - y in NT. The magnitude bound starts from the rounded difference itself rather than from
-// |x| + |y|: the subtraction's relative error is one more operation's, which the bound's
-// factor covers, and far from the origin |x| + |y| would swamp every local difference.
-template <class NT>
-NT difference(double x, double y) {
-  return NT(x) - NT(y);
-}
-template <>
-Magnitude difference<Magnitude>(double x, double y) {
-  return Magnitude(x - y);
-}
-
-// 4 |power of the power vertex of (a, b, c)|^2-scaled: |N|^2 - 4 ra^2 det^2, whose sign is
-// that of the power (N = 2 det (vertex - a)); a polynomial in the input doubles.
-// The weights w are the radii squared as the triangulation has them (r * r rounded to nearest),
-// computed by the caller outside any rounding-mode scope.
-template <class NT>
-NT scaled_vertex_power(const Disk& a, const Disk& b, const Disk& c, const std::array<double, 3>& w) {
-  const NT ux = difference<NT>(b.center.x(), a.center.x());
-  const NT uy = difference<NT>(b.center.y(), a.center.y());
-  const NT vx = difference<NT>(c.center.x(), a.center.x());
-  const NT vy = difference<NT>(c.center.y(), a.center.y());
-  // The weights as the triangulation has them, so that this classification and the
-  // triangulation's grouping of faces speak of the same power diagram.
-  const NT ra2 = NT(w[0]);
-  const NT alpha = ux * ux + uy * uy + ra2 - NT(w[1]);
-  const NT beta = vx * vx + vy * vy + ra2 - NT(w[2]);
-  const NT det = ux * vy - uy * vx;
-  const NT nx = alpha * vy - beta * uy;
-  const NT ny = beta * ux - alpha * vx;
-  return nx * nx + ny * ny - NT(4) * ra2 * det * det;
-}
-
-// The sign of a polynomial fn(NT) in the input doubles: double arithmetic where it decides
-// (|value| above 1e-13 of the magnitude bound), else intervals, else exact (Mpzf).
-template <class Fn>
-int polynomial_sign(const Fn& fn) {
-  const Magnitude m = fn(Magnitude(0.0));
-  const double value = m.value;
-  const double bound = 1e-13 * m.v;
-  if (std::isfinite(bound) && bound > 1e-290) {
-    if (value > bound) return 1;
-    if (value < -bound) return -1;
-  }
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    const CGAL::Interval_nt_advanced v = fn(CGAL::Interval_nt_advanced(0));
-    if (v.inf() > 0.0) return 1;
-    if (v.sup() < 0.0) return -1;
-  }
-  return CGAL::sign(fn(CGAL::Mpzf(0)));
-}
-
-// The exact side of the power vertex of three disks: -1 inside them, 0 on their three circles
-// (a point they all pass through), +1 outside.
-int power_vertex_side(const Disk& a, const Disk& b, const Disk& c) {
-  // Squared here, in round-to-nearest: inside polynomial_sign's interval stage the rounding
-  // mode is upward, and r * r there would be another weight.
-  const std::array<double, 3> w{a.radius * a.radius, b.radius * b.radius, c.radius * c.radius};
-  return polynomial_sign([&](auto zero) { return scaled_vertex_power<decltype(zero)>(a, b, c, w); });
-}
-
 // One end of a power edge: none (the edge is unbounded that way), or a power vertex inside
 // the disks, on their circles (a corner where three or more circles meet), or outside them.
 // The decision is exact and made once per class of faces with the same power vertex, so every
@@ -310,7 +234,8 @@ namespace {
 // Whether disk a lies in disk b (|ca - cb| + ra <= rb), exactly: intervals, then Mpzf.
 bool disk_inside(const Disk& a, const Disk& b) {
   if (a.radius > b.radius) return false;
-  return polynomial_sign([&](auto zero) {
+  using exact_sign::difference;
+  return exact_sign::polynomial_sign([&](auto zero) {
            using NT = decltype(zero);
            const NT dx = difference<NT>(a.center.x(), b.center.x());
            const NT dy = difference<NT>(a.center.y(), b.center.y());
@@ -328,87 +253,33 @@ bool on_power_circle(const Delaunay& dt, Delaunay::Face_handle f, const Delaunay
   return dt.side_of_oriented_circle(f, p) == CGAL::ON_ORIENTED_BOUNDARY;
 }
 
-// The portals, rows and cells of `out` (whose disks and representatives are set) from the
-// triangulation `Regular` or, for equal radii, `Delaunay`.
+// The stations at the ends of a triangulation edge, as CGAL reports it.
 template <class Triangulation>
-void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
-  const Triangulation* const kind = nullptr;
-  std::vector<std::pair<decltype(site_of(disks.front(), kind)), int>> sites;
-  sites.reserve(disks.size());
-  for (std::size_t i = 0; i < disks.size(); ++i) {
-    if (out.representative[i] != static_cast<int>(i)) continue;
-    sites.emplace_back(site_of(disks[i], kind), static_cast<int>(i));
-  }
-  Triangulation rt;
-  rt.insert(sites.begin(), sites.end());
-  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& {
-    return disks[static_cast<std::size_t>(v->info())];
-  };
-  // A disk inside a neighbour's (touching it or not) adds nothing to the coverage, but a cell
-  // of it that only touches its neighbours (internal tangency: a single point) would split
-  // the cells around it: it is left out, its neighbour standing for it.
-  if (rt.dimension() >= 1 && !std::is_same_v<Triangulation, Delaunay>) {
-    // The edges in the order of their stations: CGAL's order follows memory addresses, and
-    // the order of the removals below decides how a hole with co-circular sites is filled.
-    using Vertex = typename Triangulation::Vertex_handle;
-    std::vector<std::pair<Vertex, Vertex>> edges;
-    for (const typename Triangulation::Edge& e : rt.finite_edges()) {
-      Vertex u = e.first->vertex(Triangulation::ccw(e.second));
-      Vertex w = e.first->vertex(Triangulation::cw(e.second));
-      if (u->info() > w->info()) std::swap(u, w);
-      edges.emplace_back(u, w);
-    }
-    std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) {
-      return std::pair{x.first->info(), x.second->info()} < std::pair{y.first->info(), y.second->info()};
-    });
-    std::vector<std::pair<Vertex, int>> inside;
-    std::vector<char> marked(disks.size(), 0);
-    for (const auto& [u, w] : edges) {
-      // Every contained disk is marked: a chain of containers ends at a disk that is in none,
-      // as equal disks have one representative already.
-      for (const auto& [in, around] : {std::pair{u, w}, std::pair{w, u}}) {
-        if (marked[static_cast<std::size_t>(in->info())] != 0) continue;
-        if (disk_inside(disk_of(in), disk_of(around))) {
-          marked[static_cast<std::size_t>(in->info())] = 1;
-          inside.emplace_back(in, around->info());
-        }
-      }
-    }
-    for (const auto& [v, container] : inside) out.representative[static_cast<std::size_t>(v->info())] = container;
-    for (const auto& [v, container] : inside) {
-      int rep = container;
-      for (std::size_t guard = 0; marked[static_cast<std::size_t>(rep)] != 0 && guard < inside.size(); ++guard) {
-        rep = out.representative[static_cast<std::size_t>(rep)];
-      }
-      out.representative[static_cast<std::size_t>(v->info())] = rep;
-    }
-    std::sort(inside.begin(), inside.end(),
-              [](const auto& x, const auto& y) { return x.first->info() < y.first->info(); });
-    for (const auto& [v, container] : inside) {
-      (void)container;
-      rt.remove(v);
-    }
-  }
+std::pair<int, int> stations_of(const typename Triangulation::Edge& e) {
+  return {e.first->vertex(Triangulation::ccw(e.second))->info(), e.first->vertex(Triangulation::cw(e.second))->info()};
+}
 
-  // Edges in a canonical order and direction (lower station first). CGAL reports each edge
-  // from the face of lower address, so its own order and direction depend on the memory
-  // layout, and with them the portals' numbering and the last bits of their ends.
-  auto stations_of = [](const typename Triangulation::Edge& e) {
-    return std::make_pair(e.first->vertex(Triangulation::ccw(e.second))->info(),
-                          e.first->vertex(Triangulation::cw(e.second))->info());
-  };
-  // Each pair of stations has at most one edge: sorted by the pair (lower station, then
-  // higher), read once per edge. Placed by buckets of the lower station (two passes, linear
-  // time, no second buffer), then sorted within each bucket (the few edges of one vertex).
+// Each finite edge with its key (lower station << 32 | higher station), sorted by the key.
+template <class Triangulation>
+using KeyedEdges = std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>>;
+
+// The finite edges in a canonical order and direction (lower station first). CGAL reports each
+// edge from the face of lower address, so its own order and direction depend on the memory
+// layout, and with them the portals' numbering and the last bits of their ends.
+// Each pair of stations has at most one edge: sorted by the pair (lower station, then higher),
+// read once per edge. Placed by buckets of the lower station (two passes, linear time, no
+// second buffer), then sorted within each bucket (the few edges of one vertex).
+template <class Triangulation>
+KeyedEdges<Triangulation> canonical_edges(const Triangulation& rt, std::size_t station_count) {
   auto key_of = [&](const typename Triangulation::Edge& e) {
-    const auto [a, b] = stations_of(e);
+    const auto [a, b] = stations_of<Triangulation>(e);
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
            static_cast<std::uint32_t>(std::max(a, b));
   };
-  std::vector<std::size_t> bucket(disks.size() + 1, 0);
+  std::vector<std::size_t> bucket(station_count + 1, 0);
   for (const typename Triangulation::Edge& e : rt.finite_edges()) ++bucket[(key_of(e) >> 32) + 1];
-  for (std::size_t k = 0; k < disks.size(); ++k) bucket[k + 1] += bucket[k];
-  std::vector<std::pair<std::uint64_t, typename Triangulation::Edge>> keyed(bucket.back());
+  for (std::size_t k = 0; k < station_count; ++k) bucket[k + 1] += bucket[k];
+  KeyedEdges<Triangulation> keyed(bucket.back());
   {
     std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
     for (const typename Triangulation::Edge& e : rt.finite_edges()) {
@@ -416,80 +287,245 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       keyed[fill[key >> 32]++] = {key, e};
     }
   }
-  for (std::size_t k = 0; k < disks.size(); ++k) {
+  for (std::size_t k = 0; k < station_count; ++k) {
     std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k]),
               keyed.begin() + static_cast<std::ptrdiff_t>(bucket[k + 1]),
               [](const auto& x, const auto& y) { return x.first < y.first; });
   }
-  std::vector<std::size_t>().swap(bucket);
-  // Power vertices, once per class of faces with the same power vertex (four or more sites on
-  // one power circle: CGAL's exact predicate), each classified exactly.
+  return keyed;
+}
+
+// The power vertex of each finite face (by its index), and the class of faces with the same
+// power vertex (four or more sites on one power circle), named by its first face. Only the
+// class's first face is classified (classify_power_vertices).
+struct PowerVertices {
   std::vector<EdgeEnd> face_end;
-  std::vector<double> vertex_error;
   std::vector<int> face_class;
-  if (rt.dimension() == 2) {
-    face_end.reserve(rt.number_of_faces());
-    vertex_error.reserve(rt.number_of_faces());
-    for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
-      f->info().index = static_cast<int>(face_end.size());
-      EdgeEnd e;
-      const Disk& a = disk_of(f->vertex(0));
-      const Disk& b = disk_of(f->vertex(1));
-      const Disk& c = disk_of(f->vertex(2));
-      e.point = power_vertex(a, b, c);
-      face_end.push_back(e);
-      vertex_error.push_back(power_vertex_error(a, b, c));
+};
+
+// Numbers the finite faces and computes their power vertices, grouped by CGAL's exact
+// predicate. Empty below dimension 2.
+template <class Triangulation>
+PowerVertices shared_power_vertices(const Triangulation& rt, const KeyedEdges<Triangulation>& keyed,
+                                    const std::vector<Disk>& disks) {
+  PowerVertices out;
+  if (rt.dimension() != 2) return out;
+  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& {
+    return disks[static_cast<std::size_t>(v->info())];
+  };
+  std::vector<EdgeEnd>& face_end = out.face_end;
+  std::vector<double> vertex_error;
+  face_end.reserve(rt.number_of_faces());
+  vertex_error.reserve(rt.number_of_faces());
+  for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
+    f->info().index = static_cast<int>(face_end.size());
+    EdgeEnd e;
+    const Disk& a = disk_of(f->vertex(0));
+    const Disk& b = disk_of(f->vertex(1));
+    const Disk& c = disk_of(f->vertex(2));
+    e.point = power_vertex(a, b, c);
+    face_end.push_back(e);
+    vertex_error.push_back(power_vertex_error(a, b, c));
+  }
+  DisjointSets same_vertex(face_end.size());
+  for (const auto& [key, e] : keyed) {
+    const typename Triangulation::Face_handle f = e.first;
+    const typename Triangulation::Face_handle g = f->neighbor(e.second);
+    if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
+    // Faces with one power vertex compute it to a few ulps of the same point: the exact
+    // predicate is asked only where the computed vertices are that close.
+    const auto kf = static_cast<std::size_t>(f->info().index);
+    const auto kg = static_cast<std::size_t>(g->info().index);
+    const Vec2 gap = face_end[kf].point - face_end[kg].point;
+    const double reach = vertex_error[kf] + vertex_error[kg];
+    if (std::abs(gap.x()) > reach || std::abs(gap.y()) > reach) continue;
+    const auto& opposite = g->vertex(g->index(f))->point();
+    if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
+  }
+  std::vector<double>().swap(vertex_error);
+  // Each class is represented by its first face (the order of the faces does not depend on
+  // memory addresses; the order in which the edges joined them does).
+  out.face_class.resize(face_end.size());
+  std::vector<int> first_of_root(face_end.size(), -1);
+  for (std::size_t k = 0; k < face_end.size(); ++k) {
+    int& first = first_of_root[static_cast<std::size_t>(same_vertex.find(static_cast<int>(k)))];
+    if (first < 0) first = static_cast<int>(k);
+    out.face_class[k] = first;
+  }
+  return out;
+}
+
+// Whether each class's power vertex lies inside, on or outside its disks, decided exactly once
+// per class (on its first face).
+template <class Triangulation>
+void classify_power_vertices(const Triangulation& rt, const std::vector<Disk>& disks, PowerVertices& vertices) {
+  if (rt.dimension() != 2) return;
+  auto disk_of = [&](typename Triangulation::Vertex_handle v) -> const Disk& {
+    return disks[static_cast<std::size_t>(v->info())];
+  };
+  for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
+    const auto k = static_cast<std::size_t>(f->info().index);
+    if (vertices.face_class[k] != static_cast<int>(k)) continue;
+    EdgeEnd& e = vertices.face_end[k];
+    e.bounded = true;
+    const int side = power_vertex_side(disk_of(f->vertex(0)), disk_of(f->vertex(1)), disk_of(f->vertex(2)));
+    e.inside = side < 0;
+    e.on = side == 0;
+  }
+}
+
+// Whether site v lies between its neighbours u and w on their line, its power circle through
+// theirs (the three lifted points collinear): then v's power cell lies on the common radical
+// axis of u and w and has no interior. Exact (CGAL's filtered predicates).
+bool between_on_common_axis(const Regular& rt, Regular::Vertex_handle u, Regular::Vertex_handle v,
+                            Regular::Vertex_handle w) {
+  return rt.orientation(u->point(), v->point(), w->point()) == CGAL::COLLINEAR &&
+         rt.collinear_between(u->point(), v->point(), w->point()) &&
+         rt.power_test(u->point(), w->point(), v->point()) == CGAL::ON_ORIENTED_BOUNDARY;
+}
+
+// Removes the sites whose power cell is a segment (or a ray) of a radical axis shared with two
+// neighbours: circles of one pencil, with collinear centres, all through the same two points
+// or none. Such a disk is covered by the others (its cell has no interior), but kept, its
+// portals with either neighbour would each compute the pencil's common points on their own (a
+// few ulps apart where the points are irrational) and cross or leave slivers in the
+// navigation mesh. Without it the neighbours meet in one portal, their common chord.
+// In dimension 2 such a site lies on an edge of the lifted lower hull, so the faces on either
+// side of it share one power vertex: only the sites of faces in a class of several are tried.
+// True when a site was removed (the faces and their numbering are then stale).
+bool remove_cells_on_a_radical_axis(Regular& rt, const PowerVertices& vertices) {
+  if (rt.dimension() < 1) return false;
+  std::vector<Regular::Vertex_handle> candidates;
+  if (rt.dimension() == 1) {
+    for (Regular::Vertex_handle v : rt.finite_vertex_handles()) candidates.push_back(v);
+  } else {
+    const std::vector<int>& face_class = vertices.face_class;
+    bool any = false;
+    for (std::size_t k = 0; k < face_class.size() && !any; ++k) any = face_class[k] != static_cast<int>(k);
+    if (!any) return false;
+    std::vector<char> in_shared_class(face_class.size(), 0);
+    for (std::size_t k = 0; k < face_class.size(); ++k) {
+      const auto first = static_cast<std::size_t>(face_class[k]);
+      if (first != k) in_shared_class[k] = in_shared_class[first] = 1;
     }
-    DisjointSets same_vertex(face_end.size());
-    for (const auto& [key, e] : keyed) {
-      const typename Triangulation::Face_handle f = e.first;
-      const typename Triangulation::Face_handle g = f->neighbor(e.second);
-      if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
-      // Faces with one power vertex compute it to a few ulps of the same point: the exact
-      // predicate is asked only where the computed vertices are that close.
-      const auto kf = static_cast<std::size_t>(f->info().index);
-      const auto kg = static_cast<std::size_t>(g->info().index);
-      const Vec2 gap = face_end[kf].point - face_end[kg].point;
-      const double reach = vertex_error[kf] + vertex_error[kg];
-      if (std::abs(gap.x()) > reach || std::abs(gap.y()) > reach) continue;
-      const auto& opposite = g->vertex(g->index(f))->point();
-      if (on_power_circle(rt, f, opposite)) same_vertex.join_into(f->info().index, g->info().index);
+    for (Regular::Face_handle f : rt.finite_face_handles()) {
+      if (in_shared_class[static_cast<std::size_t>(f->info().index)] == 0) continue;
+      for (int i = 0; i < 3; ++i) candidates.push_back(f->vertex(i));
     }
-    std::vector<double>().swap(vertex_error);
-    // Each class is represented by its first face (the order of the faces does not depend on
-    // memory addresses; the order in which the edges joined them does).
-    face_class.resize(face_end.size());
-    std::vector<int> first_of_root(face_end.size(), -1);
-    for (std::size_t k = 0; k < face_end.size(); ++k) {
-      int& first = first_of_root[static_cast<std::size_t>(same_vertex.find(static_cast<int>(k)))];
-      if (first < 0) first = static_cast<int>(k);
-      face_class[k] = first;
+    std::sort(candidates.begin(), candidates.end(), [](auto x, auto y) { return x->info() < y->info(); });
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  }
+  std::vector<Regular::Vertex_handle> flat;
+  std::vector<Regular::Vertex_handle> around;
+  for (Regular::Vertex_handle v : candidates) {
+    around.clear();
+    Regular::Vertex_circulator vc = rt.incident_vertices(v);
+    const Regular::Vertex_circulator done = vc;
+    if (vc == nullptr) continue;
+    do {
+      if (!rt.is_infinite(vc)) around.push_back(vc);
+    } while (++vc != done);
+    bool is_flat = false;
+    for (std::size_t i = 0; i < around.size() && !is_flat; ++i) {
+      for (std::size_t j = i + 1; j < around.size() && !is_flat; ++j) {
+        is_flat = between_on_common_axis(rt, around[i], v, around[j]);
+      }
     }
-    for (typename Triangulation::Face_handle f : rt.finite_face_handles()) {
-      const auto k = static_cast<std::size_t>(f->info().index);
-      if (face_class[k] != static_cast<int>(k)) continue;
-      EdgeEnd& e = face_end[k];
-      e.bounded = true;
-      const Disk& a = disk_of(f->vertex(0));
-      const Disk& b = disk_of(f->vertex(1));
-      const Disk& c = disk_of(f->vertex(2));
-      const int side = power_vertex_side(a, b, c);
-      e.inside = side < 0;
-      e.on = side == 0;
+    if (is_flat) flat.push_back(v);
+  }
+  // In the order of their stations, as the removals of contained disks.
+  std::sort(flat.begin(), flat.end(), [](auto x, auto y) { return x->info() < y->info(); });
+  for (Regular::Vertex_handle v : flat) rt.remove(v);
+  return !flat.empty();
+}
+bool remove_cells_on_a_radical_axis(Delaunay&, const PowerVertices&) {
+  return false;  // equal radii: three collinear sites never share a radical axis
+}
+
+// Inserts a site for each station that is its own representative (duplicates share one).
+// Returns the number of sites.
+template <class Triangulation>
+std::size_t insert_sites(const std::vector<Disk>& disks, const std::vector<int>& representative, Triangulation& rt) {
+  const Triangulation* const kind = nullptr;
+  std::vector<std::pair<decltype(site_of(disks.front(), kind)), int>> sites;
+  sites.reserve(disks.size());
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    if (representative[i] != static_cast<int>(i)) continue;
+    sites.emplace_back(site_of(disks[i], kind), static_cast<int>(i));
+  }
+  rt.insert(sites.begin(), sites.end());
+  return sites.size();
+}
+
+// A disk inside a neighbour's (touching it or not) adds nothing to the coverage, but a cell of
+// it that only touches its neighbours (internal tangency: a single point) would split the cells
+// around it: it is left out, its neighbour standing for it (`representative`).
+void remove_disks_inside_neighbours(const std::vector<Disk>& disks, Regular& rt, std::vector<int>& representative) {
+  if (rt.dimension() < 1) return;
+  auto disk_of = [&](Regular::Vertex_handle v) -> const Disk& { return disks[static_cast<std::size_t>(v->info())]; };
+  // The edges in the order of their stations: CGAL's order follows memory addresses, and the
+  // order of the removals below decides how a hole with co-circular sites is filled.
+  using Vertex = Regular::Vertex_handle;
+  std::vector<std::pair<Vertex, Vertex>> edges;
+  for (const Regular::Edge& e : rt.finite_edges()) {
+    Vertex u = e.first->vertex(Regular::ccw(e.second));
+    Vertex w = e.first->vertex(Regular::cw(e.second));
+    if (u->info() > w->info()) std::swap(u, w);
+    edges.emplace_back(u, w);
+  }
+  std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) {
+    return std::pair{x.first->info(), x.second->info()} < std::pair{y.first->info(), y.second->info()};
+  });
+  std::vector<std::pair<Vertex, int>> inside;
+  std::vector<char> marked(disks.size(), 0);
+  for (const auto& [u, w] : edges) {
+    // Every contained disk is marked: a chain of containers ends at a disk that is in none, as
+    // equal disks have one representative already.
+    for (const auto& [in, around] : {std::pair{u, w}, std::pair{w, u}}) {
+      if (marked[static_cast<std::size_t>(in->info())] != 0) continue;
+      if (disk_inside(disk_of(in), disk_of(around))) {
+        marked[static_cast<std::size_t>(in->info())] = 1;
+        inside.emplace_back(in, around->info());
+      }
     }
   }
-  auto end_of = [&](typename Triangulation::Face_handle f) {
-    return rt.is_infinite(f)
-               ? EdgeEnd{}
-               : face_end[static_cast<std::size_t>(face_class[static_cast<std::size_t>(f->info().index)])];
-  };
+  for (const auto& [v, container] : inside) representative[static_cast<std::size_t>(v->info())] = container;
+  for (const auto& [v, container] : inside) {
+    int rep = container;
+    for (std::size_t guard = 0; marked[static_cast<std::size_t>(rep)] != 0 && guard < inside.size(); ++guard) {
+      rep = representative[static_cast<std::size_t>(rep)];
+    }
+    representative[static_cast<std::size_t>(v->info())] = rep;
+  }
+  std::sort(inside.begin(), inside.end(),
+            [](const auto& x, const auto& y) { return x.first->info() < y.first->info(); });
+  for (const auto& [v, container] : inside) {
+    (void)container;
+    rt.remove(v);
+  }
+}
+void remove_disks_inside_neighbours(const std::vector<Disk>&, Delaunay&, std::vector<int>&) {
+  // equal radii: a disk lies inside another only as its duplicate, which has no site
+}
 
-  reserve_in_huge_pages(out.portals, 3 * sites.size());
-  std::vector<std::pair<int, int>> without_portal;  // neighbours whose power edge misses their lens
+// The portals of the triangulation's edges, in the canonical order of `keyed`, each recorded on
+// the two faces along its edge (FaceData::portal). Returns the neighbours whose power edge
+// misses their lens (no portal).
+template <class Triangulation>
+std::vector<std::pair<int, int>> add_portals(Triangulation& rt, const KeyedEdges<Triangulation>& keyed,
+                                             const PowerVertices& vertices, const std::vector<Disk>& disks,
+                                             std::size_t site_count, CoverageDecomposition& out) {
+  auto end_of = [&](typename Triangulation::Face_handle f) {
+    return rt.is_infinite(f) ? EdgeEnd{}
+                             : vertices.face_end[static_cast<std::size_t>(
+                                   vertices.face_class[static_cast<std::size_t>(f->info().index)])];
+  };
+  reserve_in_huge_pages(out.portals, 3 * site_count);
+  std::vector<std::pair<int, int>> without_portal;
   for (const auto& [key, e] : keyed) {
     const typename Triangulation::Face_handle f = e.first;
     const int i = e.second;
-    auto [a, b] = stations_of(e);
+    auto [a, b] = stations_of<Triangulation>(e);
     EdgeEnd left_end;
     EdgeEnd right_end;
     if (rt.dimension() == 2) {
@@ -513,12 +549,16 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       g->info().portal[static_cast<std::size_t>(g->index(f))] = index;
     }
   }
+  return without_portal;
+}
 
-  // Rows: each cell's portals counter-clockwise (the order of its edges around the vertex),
-  // gathered vertex by vertex into one list, then laid out cell by cell.
+// Rows: each cell's portals counter-clockwise (the order of its edges around the vertex),
+// gathered vertex by vertex into one list, then laid out cell by cell.
+template <class Triangulation>
+void lay_out_rows(const Triangulation& rt, std::size_t station_count, CoverageDecomposition& out) {
   std::vector<int> gathered;
   gathered.reserve(2 * out.portals.size());
-  std::vector<std::pair<int, int>> row_of(disks.size(), {0, 0});  // cell -> (first in gathered, count)
+  std::vector<std::pair<int, int>> row_of(station_count, {0, 0});  // cell -> (first in gathered, count)
   if (rt.dimension() == 2) {
     for (typename Triangulation::Vertex_handle v : rt.finite_vertex_handles()) {
       const auto first = static_cast<int>(gathered.size());
@@ -532,50 +572,54 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       row_of[static_cast<std::size_t>(v->info())] = {first, static_cast<int>(gathered.size()) - first};
     }
   } else {
-    std::vector<std::vector<int>> rows(disks.size());
+    std::vector<std::vector<int>> rows(station_count);
     for (std::size_t k = 0; k < out.portals.size(); ++k) {
       rows[static_cast<std::size_t>(out.portals[k].cell_a)].push_back(static_cast<int>(k));
       rows[static_cast<std::size_t>(out.portals[k].cell_b)].push_back(static_cast<int>(k));
     }
-    for (std::size_t c = 0; c < disks.size(); ++c) {
+    for (std::size_t c = 0; c < station_count; ++c) {
       row_of[c] = {static_cast<int>(gathered.size()), static_cast<int>(rows[c].size())};
       gathered.insert(gathered.end(), rows[c].begin(), rows[c].end());
     }
   }
-  out.portal_offsets.assign(disks.size() + 1, 0);
-  for (std::size_t c = 0; c < disks.size(); ++c) out.portal_offsets[c + 1] = out.portal_offsets[c] + row_of[c].second;
+  out.portal_offsets.assign(station_count + 1, 0);
+  for (std::size_t c = 0; c < station_count; ++c) out.portal_offsets[c + 1] = out.portal_offsets[c] + row_of[c].second;
   out.portal_ids.resize(static_cast<std::size_t>(out.portal_offsets.back()));
-  for (std::size_t c = 0; c < disks.size(); ++c) {
+  for (std::size_t c = 0; c < station_count; ++c) {
     std::copy_n(gathered.begin() + row_of[c].first, row_of[c].second, out.portal_ids.begin() + out.portal_offsets[c]);
   }
+}
 
-  // The union's components are those of the triangulation's edges between overlapping disks
-  // (the power diagram restricted to the union is connected where the union is): the portals
-  // must join the same stations, or a portal was lost.
-  {
-    DisjointSets by_portals(disks.size());
-    for (const Portal& p : out.portals) by_portals.join_into(p.cell_a, p.cell_b);
-    std::vector<char> has_portal(disks.size(), 0);
-    for (const Portal& p : out.portals)
-      has_portal[static_cast<std::size_t>(p.cell_a)] = has_portal[static_cast<std::size_t>(p.cell_b)] = 1;
-    for (const auto& [a, b] : without_portal) {  // the others are joined by their own portal
-      // A station without portals has an empty cell (its disk is covered by others) or is a
-      // whole disk touching none: no component of its own to compare.
-      if (has_portal[static_cast<std::size_t>(a)] == 0 || has_portal[static_cast<std::size_t>(b)] == 0) continue;
-      if (by_portals.find(a) != by_portals.find(b) &&
-          disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)])) {
-        throw std::logic_error("decompose_coverage: overlapping disks " + std::to_string(a) + " and " +
-                               std::to_string(b) + " share no chain of portals");
-      }
+// The union's components are those of the triangulation's edges between overlapping disks (the
+// power diagram restricted to the union is connected where the union is): the portals must join
+// the same stations, or a portal was lost. Throws std::logic_error if one was.
+void check_portals_join_overlapping_neighbours(const std::vector<Disk>& disks, const CoverageDecomposition& out,
+                                               const std::vector<std::pair<int, int>>& without_portal) {
+  DisjointSets by_portals(disks.size());
+  for (const Portal& p : out.portals) by_portals.join_into(p.cell_a, p.cell_b);
+  std::vector<char> has_portal(disks.size(), 0);
+  for (const Portal& p : out.portals)
+    has_portal[static_cast<std::size_t>(p.cell_a)] = has_portal[static_cast<std::size_t>(p.cell_b)] = 1;
+  for (const auto& [a, b] : without_portal) {  // the others are joined by their own portal
+    // A station without portals has an empty cell (its disk is covered by others) or is a whole
+    // disk touching none: no component of its own to compare.
+    if (has_portal[static_cast<std::size_t>(a)] == 0 || has_portal[static_cast<std::size_t>(b)] == 0) continue;
+    if (by_portals.find(a) != by_portals.find(b) &&
+        disks_overlap(disks[static_cast<std::size_t>(a)], disks[static_cast<std::size_t>(b)])) {
+      throw std::logic_error("decompose_coverage: overlapping disks " + std::to_string(a) + " and " +
+                             std::to_string(b) + " share no chain of portals");
     }
   }
+}
 
-  // A cell without portals is either the whole disk (its centre beats every neighbour) or
-  // empty (the disk is covered by others).
+// Every site has a cell; one without portals is either the whole disk (its centre beats every
+// neighbour: isolated) or empty (the disk is covered by others).
+template <class Triangulation>
+void mark_cells(const Triangulation& rt, const std::vector<Disk>& disks, CoverageDecomposition& out) {
   for (typename Triangulation::Vertex_handle v : rt.finite_vertex_handles()) {
     const auto c = static_cast<std::size_t>(v->info());
     out.has_cell[c] = 1;
-    if (row_of[c].second > 0) continue;
+    if (out.portal_offsets[c + 1] > out.portal_offsets[c]) continue;
     const Disk& d = disks[c];
     bool beats_all = true;
     if (rt.dimension() >= 1) {
@@ -584,13 +628,33 @@ void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
       if (vc != nullptr) {
         do {
           if (rt.is_infinite(vc)) continue;
-          const Disk& o = disk_of(vc);
+          const Disk& o = disks[static_cast<std::size_t>(vc->info())];
           if ((d.center - o.center).squaredNorm() - o.radius * o.radius <= -d.radius * d.radius) beats_all = false;
         } while (++vc != vdone);
       }
     }
     out.isolated[c] = beats_all ? 1 : 0;
   }
+}
+
+// The portals, rows and cells of `out` (whose disks and representatives are set) from the
+// triangulation `Regular` or, for equal radii, `Delaunay`.
+template <class Triangulation>
+void triangulate(const std::vector<Disk>& disks, CoverageDecomposition& out) {
+  Triangulation rt;
+  const std::size_t site_count = insert_sites(disks, out.representative, rt);
+  remove_disks_inside_neighbours(disks, rt, out.representative);
+  KeyedEdges<Triangulation> keyed = canonical_edges(rt, disks.size());
+  PowerVertices vertices = shared_power_vertices(rt, keyed, disks);
+  if (remove_cells_on_a_radical_axis(rt, vertices)) {
+    keyed = canonical_edges(rt, disks.size());
+    vertices = shared_power_vertices(rt, keyed, disks);
+  }
+  classify_power_vertices(rt, disks, vertices);
+  const std::vector<std::pair<int, int>> without_portal = add_portals(rt, keyed, vertices, disks, site_count, out);
+  lay_out_rows(rt, disks.size(), out);
+  check_portals_join_overlapping_neighbours(disks, out, without_portal);
+  mark_cells(rt, disks, out);
 }
 
 }  // namespace
