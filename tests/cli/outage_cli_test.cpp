@@ -81,7 +81,8 @@ TEST(OutageCli, BadDurationsExitTwoWithOneLine) {
   const CommandResult other = run_cellfly("plan '" + sc.string() + "' --method visibility --max-outage 3");
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_EQ(std::count(other.err.begin(), other.err.end(), '\n'), 1) << other.err;
-  EXPECT_NE(other.err.find("--max-outage needs --method outage, outage-dp or paper, got --method visibility"), std::string::npos)
+  EXPECT_NE(other.err.find("--max-outage needs --method outage, outage-dp or paper, got --method visibility"),
+            std::string::npos)
       << other.err;
   for (const std::string& outage :
        {R"({"max_duration_s": -2})", R"({"max_duration_s": "5"})", R"({"max_s": 5})", R"([5])"}) {

@@ -36,7 +36,7 @@ struct GlobalOptions {
   /// Automatic: give up the corner graph once its sweeps follow more cones than this per corner.
   double max_sweep_steps_per_corner = 160.0;
   /// Landmark bounds for the corner graph's search: this many (0: the straight line only), or
-  /// when unset as many as landmark_budget allows (automatic_landmark_count).
+  /// when unset as many as landmark_budget allows.
   std::optional<std::size_t> landmarks;
   double landmark_budget = 62.5e6;  ///< edge scans for the sweeps and the landmarks together
   /// No landmarks on graphs with fewer corners (their searches are short without them).
