@@ -10,6 +10,7 @@
 #include "cellfly/core/outage/outage_planner.hpp"
 #include "cellfly/core/outage/outage_search.hpp"
 #include "cellfly/core/outage_pieces.hpp"
+#include "core/support/random_outage_map.hpp"
 #include "cellfly/core/visibility/visibility_planner.hpp"
 
 namespace cellfly::core::outage {
@@ -47,17 +48,6 @@ double exhaustive_optimum(const Scenario& sc, const OutageLengths& limits) {
     used[i] = 0;
   }
   return best;
-}
-
-Scenario random_scenario(std::mt19937& rng, int stations) {
-  std::uniform_real_distribution<double> x(0.0, 6.0);
-  std::uniform_real_distribution<double> r(0.7, 1.3);
-  Scenario sc;
-  for (int i = 0; i < stations; ++i) sc.stations.push_back({"g" + std::to_string(i), {x(rng), x(rng)}, r(rng)});
-  sc.start = sc.stations.front().position;
-  sc.goal = sc.stations.back().position;
-  sc.uav.speed = 2.0;  // 1 s of outage is 2 m
-  return sc;
 }
 
 // Two unit disks with a gap of 1: T_max below the gap's duration is no mission; above it, the
@@ -106,7 +96,7 @@ TEST(OutagePlanner, TheTwoLimits) {
   std::mt19937 rng(5);
   int compared = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    Scenario sc = random_scenario(rng, 7);
+    Scenario sc = cellfly::testing::random_outage_map(rng, 7);
     const PlanResult reference = visibility::VisibilityPlanner().plan(sc);
     Scenario zero = sc;
     zero.outage.max_duration_s = 0.0;
@@ -136,7 +126,7 @@ TEST(OutagePlanner, BranchAndBoundEqualsEnumeration) {
   std::mt19937 rng(9);
   int feasible = 0;
   for (int trial = 0; trial < 25; ++trial) {
-    const Scenario sc = random_scenario(rng, 6);
+    const Scenario sc = cellfly::testing::random_outage_map(rng, 6);
     double previous[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     for (double seconds : {0.0, 0.2, 0.5, 1.0}) {
       for (bool total : {false, true}) {

@@ -11,6 +11,7 @@
 #include "cellfly/core/outage/outage_search.hpp"
 #include "cellfly/core/outage/outage_solver.hpp"
 #include "cellfly/core/outage_pieces.hpp"
+#include "core/support/random_outage_map.hpp"
 #include "cellfly/core/paper/outage_alternating_iteration.hpp"
 #include "cellfly/core/paper/paper_planner.hpp"
 
@@ -18,17 +19,6 @@ namespace cellfly::core::paper {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Scenario random_map(std::mt19937& rng, int stations) {
-  std::uniform_real_distribution<double> x(0.0, 6.0);
-  std::uniform_real_distribution<double> r(0.7, 1.3);
-  Scenario sc;
-  for (int i = 0; i < stations; ++i) sc.stations.push_back({"g" + std::to_string(i), {x(rng), x(rng)}, r(rng)});
-  sc.start = sc.stations.front().position;
-  sc.goal = sc.stations.back().position;
-  sc.uav.speed = 2.0;
-  return sc;
-}
 
 // Two unit disks 3 apart (gap 1) with the start and goal on the centre line: the straight
 // line 4 when D >= 1, reached from the centre-line start in one sweep.
@@ -66,7 +56,7 @@ TEST(PaperOutageIteration, FeasibleAndNearTheExactOptimumOnRandomMaps) {
   int compared = 0;
   double worst = 0.0;
   for (int trial = 0; trial < 30; ++trial) {
-    Scenario sc = random_map(rng, 7);
+    Scenario sc = cellfly::testing::random_outage_map(rng, 7);
     const Scenario plain = sc;
     const PlanResult today = PaperPlanner().plan(plain);
     Scenario zero = sc;

@@ -12,6 +12,7 @@
 #include "cellfly/core/outage_dp/outage_dp_planner.hpp"
 #include "cellfly/core/outage_dp/segment_outage.hpp"
 #include "cellfly/core/outage_pieces.hpp"
+#include "core/support/random_outage_map.hpp"
 #include "cellfly/core/sequence_problem.hpp"
 #include "cellfly/core/visibility/visibility_planner.hpp"
 
@@ -117,23 +118,12 @@ TEST(OutageDp, UncoveredEndsAndBadOptions) {
   EXPECT_THROW(OutageDpPlanner{o}, std::invalid_argument);
 }
 
-Scenario random_scenario(std::mt19937& rng, int stations) {
-  std::uniform_real_distribution<double> x(0.0, 6.0);
-  std::uniform_real_distribution<double> r(0.7, 1.3);
-  Scenario sc;
-  for (int i = 0; i < stations; ++i) sc.stations.push_back({"g" + std::to_string(i), {x(rng), x(rng)}, r(rng)});
-  sc.start = sc.stations.front().position;
-  sc.goal = sc.stations.back().position;
-  sc.uav.speed = 2.0;  // 1 s of outage is 2 m
-  return sc;
-}
-
 // Zero tolerance: the grid path stays in the coverage and is no shorter than the exact optimum.
 TEST(OutageDp, ZeroToleranceStaysCovered) {
   std::mt19937 rng(3);
   int compared = 0;
   for (int trial = 0; trial < 20; ++trial) {
-    const Scenario sc = random_scenario(rng, 7);
+    const Scenario sc = cellfly::testing::random_outage_map(rng, 7);
     const PlanResult exact = visibility::VisibilityPlanner().plan(sc);
     const PlanResult dp = plan_dp(sc, 0.1);
     if (!exact.feasible()) {
@@ -163,7 +153,7 @@ TEST(OutageDp, AboveTheExactOptimumAndConverging) {
   double coarse_excess = 0.0;
   double fine_excess = 0.0;
   for (int trial = 0; trial < 24; ++trial) {
-    const Scenario base = random_scenario(rng, 6);
+    const Scenario base = cellfly::testing::random_outage_map(rng, 6);
     if ((base.goal - base.start).norm() < 2.0) continue;  // a mission many grid steps long
     for (int limit = 0; limit < 2; ++limit) {
       Scenario sc = base;
@@ -211,7 +201,7 @@ TEST(OutageDp, SixteenNeighboursNoLongerThanEight) {
   std::mt19937 rng(21);
   int compared = 0;
   for (int trial = 0; trial < 8; ++trial) {
-    const Scenario sc = random_scenario(rng, 6);
+    const Scenario sc = cellfly::testing::random_outage_map(rng, 6);
     const PlanResult r8 = plan_dp(sc, 0.1, 8);
     const PlanResult r16 = plan_dp(sc, 0.1, 16);
     EXPECT_TRUE(!r8.feasible() || r16.feasible()) << "trial " << trial;
